@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.18)
+project(xpmarl_sumo LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(SUMO REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The library: every layer of src/ (geometry, map, sim, io, env, xp). Torch-free.
+file(GLOB XPMARL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
+add_library(xpmarl STATIC ${XPMARL_SOURCES})
+target_include_directories(xpmarl PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(xpmarl PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                      SUMO::libsumocpp SUMO::libtracicpp Threads::Threads)
+
+add_subdirectory(controllers)
+add_subdirectory(evaluation)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,3 @@
+add_executable(xpmarl-bench-cosim bench_cosim.cpp)
+target_link_libraries(xpmarl-bench-cosim PRIVATE xpmarl_controllers)
+set_target_properties(xpmarl-bench-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

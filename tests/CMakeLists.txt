@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB XPMARL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(xpmarl_tests ${XPMARL_TEST_SOURCES})
+target_link_libraries(xpmarl_tests PRIVATE xpmarl GTest::gtest GTest::gtest_main)
+# Tests find the project's files through the source tree and ../shared beside it.
+target_compile_definitions(xpmarl_tests PRIVATE
+  XPMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  XPMARL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+# Every test in its own process: libsumo holds one simulation per process.
+gtest_discover_tests(xpmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
