@@ -1,0 +1,58 @@
+#include "rule_based_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace xpmarl {
+namespace {
+
+struct Obstacle {
+  Vec2 center_world;
+  int agent = -1;  // -1: a SUMO-driven vehicle
+};
+
+}  // namespace
+
+std::vector<CavCommand> RuleBasedController::act(const CoSimulation& world) {
+  const int n = world.agentCount();
+  const VehicleParams& vehicle = world.dynamics().def().vehicle;
+  std::vector<Obstacle> obstacles;
+  for (int i = 0; i < n; ++i) obstacles.push_back({world.agentState(i).pose.position_world, i});
+  for (const BackgroundVehicle& b : world.background()) obstacles.push_back({b.box.center_world, -1});
+
+  // Free distance ahead of agent i to obstacle o, or a negative value if o is not in i's watch box.
+  auto gapAhead = [&](int i, const Obstacle& o) {
+    const Pose& pose = world.agentState(i).pose;
+    const Vec2 r = toEgo(o.center_world, pose.position_world, pose.yaw);
+    const double front = 0.5 * vehicle.length;
+    if (r.x() <= 0 || r.x() > front + def_.watch_length || std::abs(r.y()) > def_.watch_half_width) return -1.0;
+    return std::max(0.0, r.x() - vehicle.length);
+  };
+
+  std::vector<CavCommand> commands(n);
+  for (int i = 0; i < n; ++i) {
+    const CavState& s = world.agentState(i);
+    const ReferencePath& path = world.paths()[world.agentPath(i)];
+    const Polyline& line = path.center_world;
+    double target_s = line.arcLength(line.closest(s.pose.position_world)) + def_.lookahead;
+    if (path.is_loop && target_s > line.length()) target_s -= line.length();
+    const Vec2 target = toEgo(line.pointAt(target_s), s.pose.position_world, s.pose.yaw);
+    const double alpha = std::atan2(target.y(), target.x());
+    const double wheelbase = vehicle.lf + vehicle.lr;
+    const double steering = std::atan(2.0 * wheelbase * std::sin(alpha) / std::max(target.norm(), 1e-3));
+
+    double speed = def_.cruise_speed * (1.0 - 0.4 * std::min(1.0, std::abs(steering) / vehicle.max_steering));
+    for (const Obstacle& o : obstacles) {
+      if (o.agent == i) continue;
+      const double gap = gapAhead(i, o);
+      if (gap < 0) continue;
+      // Mutual blocking between two agents: the lower index keeps going.
+      if (o.agent > i && gapAhead(o.agent, obstacles[i]) >= 0) continue;
+      speed = std::min(speed, std::max(0.0, def_.gap_gain * (gap - def_.standstill_gap)));
+    }
+    commands[i] = {speed, std::clamp(steering, -vehicle.max_steering, vehicle.max_steering)};
+  }
+  return commands;
+}
+
+}  // namespace xpmarl

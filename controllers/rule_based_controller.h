@@ -1,0 +1,29 @@
+#pragma once
+// The rule-based baseline (not a learned policy): pure-pursuit path following on each agent's reference
+// path plus gap keeping to whatever is in a box ahead of it (agents and SUMO-driven vehicles alike).
+// When two agents block each other, the lower agent index goes first, so the rules cannot deadlock a pair.
+#include "controller.h"
+
+namespace xpmarl {
+
+struct RuleBasedControllerDef {
+  double lookahead = 0.25;     // m, pure-pursuit look-ahead along the path
+  double cruise_speed = 1.0;   // m/s command (0.8 m/s actual under the VMAS drag filter)
+  double watch_length = 0.6;   // m ahead of the front bumper that is watched for obstacles
+  double watch_half_width = 0.11;  // m either side of the centre line of the vehicle
+  double standstill_gap = 0.06;    // m kept to the obstacle ahead
+  double gap_gain = 2.0;           // 1/s: commanded speed per metre of free gap
+};
+
+class RuleBasedController final : public Controller {
+ public:
+  explicit RuleBasedController(RuleBasedControllerDef def = {}) : def_(def) {}
+  std::string name() const override { return "rule-based (path following + gap keeping; not a learned policy)"; }
+  bool isLearned() const override { return false; }
+  std::vector<CavCommand> act(const CoSimulation& world) override;
+
+ private:
+  RuleBasedControllerDef def_;
+};
+
+}  // namespace xpmarl

@@ -1,0 +1,58 @@
+// xpmarl-sumo: CAVs under a controller on a SUMO network, with metrics, FCD and a progress line.
+// Exit codes: 0 done, 2 bad input or a SUMO failure (one line per problem on stderr).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "io/atomic_file.h"
+#include "io/run_config.h"
+#include "rule_based_controller.h"
+#include "run_session.h"
+
+namespace {
+
+std::unique_ptr<xpmarl::Controller> makeController(const xpmarl::RunConfig& config) {
+  if (config.controller == "rule") return std::make_unique<xpmarl::RuleBasedController>();
+  throw xpmarl::ConfigError({"--controller '" + config.controller + "': unknown controller"});
+}
+
+void printSummary(const xpmarl::RunResult& r, const xpmarl::RunConfig& c) {
+  const auto& m = r.metrics;
+  std::printf("xpmarl-sumo: %s, %d agents, %lld steps, seed %llu, %s\n", r.sumo_version.c_str(), c.agents,
+              static_cast<long long>(m.steps), static_cast<unsigned long long>(c.seed), c.net.c_str());
+  std::printf("controller: %s\n", r.controller.c_str());
+  std::printf("collision rate: agent-agent %.3f %%, agent-lane %.3f %%, total %.3f %%, agent-vehicle %.3f %%\n",
+              m.collision_rate_agent_agent, m.collision_rate_agent_lane, m.collision_rate_total,
+              m.collision_rate_agent_vehicle);
+  std::printf("relative average speed %.2f %% (mean %.3f m/s), centre-line deviation %.2f %% (mean %.4f m)\n",
+              m.relative_average_speed, m.mean_speed, m.centerline_deviation, m.mean_centerline_distance);
+  std::printf("SUMO collisions %lld, teleports %lld, respawns %lld, %.2f s wall (%.0f steps/s)\n",
+              static_cast<long long>(r.sumo_collisions), static_cast<long long>(r.sumo_teleports),
+              static_cast<long long>(r.respawns), r.wall_seconds,
+              r.wall_seconds > 0 ? static_cast<double>(m.steps) / r.wall_seconds : 0.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    xpmarl::ParsedCommandLine parsed = xpmarl::parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+    if (parsed.help) {
+      std::cout << xpmarl::usage();
+      return 0;
+    }
+    const xpmarl::RunConfig& config = parsed.config;
+    auto controller = makeController(config);
+    xpmarl::RunResult result = xpmarl::runSession(config, *controller, &std::cerr);
+    printSummary(result, config);
+    if (!config.metrics_output.empty())
+      xpmarl::writeFileAtomically(config.metrics_output, xpmarl::toJson(result, config).dump(2) + "\n");
+    return 0;
+  } catch (const xpmarl::ConfigError& e) {
+    for (const auto& p : e.problems) std::cerr << "xpmarl-sumo: error: " << p << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "\nxpmarl-sumo: error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,50 @@
+#pragma once
+// The settings of one `xpmarl-sumo` run, from the command line and/or a JSON file (--config; the command
+// line overrides the file). Every problem is collected and reported at once, before SUMO starts.
+// JSON keys are the long option names with '_' for '-', e.g. {"net": "...", "agents": 15, "fcd_output": "..."}.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "geometry/error.h"
+
+namespace xpmarl {
+
+struct ConfigError : Error {
+  explicit ConfigError(std::vector<std::string> problems);
+  std::vector<std::string> problems;  // one line each
+};
+
+struct RunConfig {
+  std::string net;                      // required
+  std::vector<std::string> routes;      // default: cpm_loops.rou.xml beside the net
+  std::vector<std::string> additional;  // default: cpm_vtypes.add.xml beside the net, if present
+  int agents = 15;
+  int steps = 1200;
+  std::uint64_t seed = 0;
+  std::string controller = "rule";
+  int background = 0;
+  std::string fcd_output;
+  std::string metrics_output;
+  std::string sumo_log;
+  bool gui = false;
+  int sumo_port = 0;                    // > 0 without --gui: connect to a running SUMO server
+  std::string sumo_host = "127.0.0.1";
+  bool vmas_drag = true;
+  std::string cav_type = "cpm_lab";
+  bool progress = true;
+};
+
+struct ParsedCommandLine {
+  RunConfig config;
+  bool help = false;
+};
+
+// Throws ConfigError listing every problem (unknown options, bad values, unreadable files, ...).
+ParsedCommandLine parseCommandLine(const std::vector<std::string>& args);
+std::string usage();
+nlohmann::json toJson(const RunConfig& config);
+
+}  // namespace xpmarl

@@ -1,0 +1,226 @@
+#include "map/road_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "geometry/error.h"
+
+namespace xpmarl {
+namespace {
+
+int laneIndexOnEdge(const std::string& lane_id) {
+  std::size_t u = lane_id.rfind('_');
+  if (u == std::string::npos) return 0;
+  try {
+    return std::stoi(lane_id.substr(u + 1));
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+// Mean signed lateral offset of `other`'s points from `reference` (+ = left of its direction).
+double meanLateralOffset(const Polyline& reference, const Polyline& other) {
+  if (reference.size() < 2 || other.empty()) return 0;
+  double sum = 0;
+  for (const Vec2& p : other.points()) {
+    ClosestPoint c = reference.closest(p);
+    const Vec2& a = reference.points()[c.segment];
+    const Vec2& b = reference.points()[c.segment + 1];
+    Vec2 d = b - a;
+    Vec2 r = p - a;
+    double side = d.x() * r.y() - d.y() * r.x();
+    sum += side >= 0 ? c.distance : -c.distance;
+  }
+  return sum / static_cast<double>(other.size());
+}
+
+// Reference points are taken every 2nd centre-line point (SPEC §1.8), which assumes lanelet-like spacing
+// (CPM: 0.08 m median, 0.19 m max). Longer segments, as in generated SUMO networks, are split evenly.
+constexpr double kMaxPointSpacing = 0.2;
+
+Polyline subdivided(const Polyline& line, double max_spacing) {
+  const auto& p = line.points();
+  if (p.size() < 2) return line;
+  std::vector<Vec2> out{p.front()};
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double len = (p[i] - p[i - 1]).norm();
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / max_spacing - 1e-9)));
+    for (int k = 1; k <= pieces; ++k) out.push_back(p[i - 1] + (p[i] - p[i - 1]) * (double(k) / pieces));
+  }
+  return Polyline(std::move(out));
+}
+
+}  // namespace
+
+RoadMap RoadMap::build(std::vector<LaneData> lanes,
+                       const std::function<std::string(const std::string&)>& road_group_of_edge) {
+  std::sort(lanes.begin(), lanes.end(), [](const LaneData& a, const LaneData& b) { return a.id < b.id; });
+  RoadMap map;
+  for (LaneData& d : lanes) {
+    if (d.shape_world.size() < 2) throw Error("SUMO lane '" + d.id + "' has fewer than 2 shape points");
+    MapLane lane;
+    lane.id = d.id;
+    lane.edge_id = d.edge_id;
+    lane.index_on_edge = laneIndexOnEdge(d.id);
+    lane.center_world = Polyline(std::move(d.shape_world));
+    lane.width = d.width;
+    lane.internal = d.internal;
+    lane.links = std::move(d.links);
+    map.index_.emplace(lane.id, static_cast<int>(map.lanes_.size()));
+    map.lanes_of_edge_[lane.edge_id].push_back(static_cast<int>(map.lanes_.size()));
+    map.lanes_.push_back(std::move(lane));
+  }
+  for (auto& [edge, ids] : map.lanes_of_edge_)
+    std::sort(ids.begin(), ids.end(), [&](int a, int b) {
+      return map.lanes_[a].index_on_edge < map.lanes_[b].index_on_edge;
+    });
+
+  // Corridor keys: ordinary lanes by road group (or edge); internal lanes by (from corridor, to corridor,
+  // position in the chain of internal lanes of that connection).
+  std::vector<std::string> key(map.lanes_.size());
+  std::map<std::string, std::string> group_of_edge;
+  for (std::size_t i = 0; i < map.lanes_.size(); ++i) {
+    const MapLane& lane = map.lanes_[i];
+    if (lane.internal) continue;
+    auto it = group_of_edge.find(lane.edge_id);
+    if (it == group_of_edge.end()) it = group_of_edge.emplace(lane.edge_id, road_group_of_edge(lane.edge_id)).first;
+    key[i] = it->second.empty() ? "edge:" + lane.edge_id : "group:" + it->second;
+  }
+  for (std::size_t i = 0; i < map.lanes_.size(); ++i) {
+    const MapLane& lane = map.lanes_[i];
+    if (lane.internal) continue;
+    for (const LaneLink& link : lane.links) {
+      if (link.via_lane.empty()) continue;
+      auto to = map.index_.find(link.to_lane);
+      if (to == map.index_.end()) continue;
+      std::vector<int> chain = map.internalChain(link.via_lane);
+      for (std::size_t k = 0; k < chain.size(); ++k)
+        if (key[chain[k]].empty()) key[chain[k]] = key[i] + ">" + key[to->second] + "#" + std::to_string(k);
+    }
+  }
+  std::map<std::string, int> corridor_of_key;
+  for (std::size_t i = 0; i < map.lanes_.size(); ++i) {
+    std::string k = key[i].empty() ? "lane:" + map.lanes_[i].id : key[i];
+    auto [it, fresh] = corridor_of_key.emplace(k, static_cast<int>(map.corridors_.size()));
+    if (fresh) map.corridors_.emplace_back();
+    map.corridors_[it->second].lanes_left_to_right.push_back(static_cast<int>(i));
+    map.lanes_[i].corridor = it->second;
+  }
+  for (RoadCorridor& c : map.corridors_) {
+    const Polyline& ref = map.lanes_[c.lanes_left_to_right.front()].center_world;
+    std::vector<std::pair<double, int>> order;
+    for (int l : c.lanes_left_to_right) order.push_back({-meanLateralOffset(ref, map.lanes_[l].center_world), l});
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < order.size(); ++k) c.lanes_left_to_right[k] = order[k].second;
+  }
+  map.left_bounds_.resize(map.lanes_.size());
+  map.right_bounds_.resize(map.lanes_.size());
+  for (const RoadCorridor& c : map.corridors_) {
+    const MapLane& leftmost = map.lanes_[c.lanes_left_to_right.front()];
+    const MapLane& rightmost = map.lanes_[c.lanes_left_to_right.back()];
+    // A zero-length lane (SUMO makes some at straight joints) has its bounds on its single point.
+    auto side = [](const MapLane& lane, double lateral) {
+      return lane.center_world.length() > 1e-9 ? lane.center_world.offset(lateral) : lane.center_world;
+    };
+    Polyline left = side(leftmost, leftmost.width / 2);
+    Polyline right = side(rightmost, -rightmost.width / 2);
+    for (int l : c.lanes_left_to_right) {
+      map.left_bounds_[l] = left;
+      map.right_bounds_[l] = right;
+    }
+  }
+  return map;
+}
+
+int RoadMap::laneIndex(const std::string& lane_id) const {
+  auto it = index_.find(lane_id);
+  if (it == index_.end()) throw Error("unknown SUMO lane '" + lane_id + "'");
+  return it->second;
+}
+
+std::vector<int> RoadMap::internalChain(const std::string& via_lane) const {
+  std::vector<int> chain;
+  std::string current = via_lane;
+  while (!current.empty()) {
+    auto it = index_.find(current);
+    if (it == index_.end() || !lanes_[it->second].internal) break;
+    if (std::find(chain.begin(), chain.end(), it->second) != chain.end()) break;
+    chain.push_back(it->second);
+    const MapLane& lane = lanes_[it->second];
+    if (lane.links.empty()) break;
+    current = lane.links.front().via_lane.empty() ? lane.links.front().to_lane : lane.links.front().via_lane;
+  }
+  return chain;
+}
+
+ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<std::string>& route_edges) const {
+  if (route_edges.empty()) throw Error("route '" + name + "' has no edges");
+  for (const std::string& e : route_edges)
+    if (!lanes_of_edge_.count(e)) throw Error("route '" + name + "': unknown edge '" + e + "'");
+
+  // Choose one lane per edge so that each links to the next; try the first edge's lanes right to left.
+  auto linkTo = [&](int from, const std::string& edge) -> const LaneLink* {
+    for (const LaneLink& link : lanes_[from].links) {
+      auto it = index_.find(link.to_lane);
+      if (it != index_.end() && lanes_[it->second].edge_id == edge) return &link;
+    }
+    return nullptr;
+  };
+  std::vector<int> chosen;
+  std::vector<const LaneLink*> links;
+  for (int first : lanes_of_edge_.at(route_edges.front())) {
+    chosen = {first};
+    links.clear();
+    for (std::size_t k = 1; k < route_edges.size(); ++k) {
+      const LaneLink* link = linkTo(chosen.back(), route_edges[k]);
+      if (!link) break;
+      links.push_back(link);
+      chosen.push_back(index_.at(link->to_lane));
+    }
+    if (chosen.size() == route_edges.size()) break;
+  }
+  if (chosen.size() != route_edges.size())
+    throw Error("route '" + name + "': edge '" + route_edges[chosen.size() - 1] + "' has no link to edge '" +
+                route_edges[chosen.size()] + "'");
+
+  ReferencePath path;
+  path.name = name;
+  path.edges = route_edges;
+  const LaneLink* closing = nullptr;
+  for (const LaneLink& link : lanes_[chosen.back()].links)
+    if (link.to_lane == lanes_[chosen.front()].id) closing = &link;
+  path.is_loop = closing != nullptr;
+
+  std::vector<int> sequence;  // every lane in driving order, internal ones included
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    sequence.push_back(chosen[k]);
+    const LaneLink* next = k + 1 < chosen.size() ? links[k] : closing;
+    if (next && !next->via_lane.empty())
+      for (int l : internalChain(next->via_lane)) sequence.push_back(l);
+  }
+  std::vector<Polyline> centers, lefts, rights;
+  for (int l : sequence) {
+    centers.push_back(lanes_[l].center_world);
+    lefts.push_back(left_bounds_[l]);
+    rights.push_back(right_bounds_[l]);
+  }
+  if (path.is_loop) {
+    centers.push_back(Polyline({lanes_[chosen.front()].center_world.points().front()}));
+    lefts.push_back(Polyline({left_bounds_[chosen.front()].points().front()}));
+    rights.push_back(Polyline({right_bounds_[chosen.front()].points().front()}));
+  }
+  path.center_world = subdivided(Polyline::concatenate(centers), kMaxPointSpacing);
+  path.corridor.left_world = Polyline::concatenate(lefts);
+  path.corridor.right_world = Polyline::concatenate(rights);
+  double s = 0;
+  for (int l : sequence) {
+    double len = lanes_[l].center_world.length();
+    path.spans.push_back({l, s, s + len});
+    s += len;
+  }
+  return path;
+}
+
+}  // namespace xpmarl

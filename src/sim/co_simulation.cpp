@@ -1,0 +1,135 @@
+#include "sim/co_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace xpmarl {
+
+CoSimulation::CoSimulation(const CoSimulationDef& def)
+    : def_(def), dynamics_(def.dynamics), sumo_(SumoBridge::open(def.sumo)), rng_(def.seed) {
+  SumoBridge& sumo = *sumo_;
+  map_ = RoadMap::build(sumo.lanes(), [&](const std::string& edge) {
+    return sumo.edgeParameter(edge, "xpmarl.road_group");
+  });
+  route_ids_ = sumo.routeIds();
+  std::sort(route_ids_.begin(), route_ids_.end());
+  for (const std::string& id : route_ids_) paths_.push_back(map_.referencePath(id, sumo.routeEdges(id)));
+  std::vector<std::string> types = sumo.vehicleTypeIds();
+  if (std::find(types.begin(), types.end(), def_.cav_type) == types.end())
+    throw Error("vehicle type '" + def_.cav_type + "' is not defined in the loaded SUMO files");
+  keepBackground();
+}
+
+CoSimulation::~CoSimulation() = default;
+
+int CoSimulation::pathIndex(const std::string& route_id) const {
+  auto it = std::lower_bound(route_ids_.begin(), route_ids_.end(), route_id);
+  if (it == route_ids_.end() || *it != route_id) throw Error("unknown route '" + route_id + "'");
+  return static_cast<int>(it - route_ids_.begin());
+}
+
+OrientedBox CoSimulation::agentBox(int agent) const {
+  const CavState& s = agents_.at(agent).state;
+  const VehicleParams& v = dynamics_.def().vehicle;
+  return OrientedBox{s.pose.position_world, s.pose.yaw, v.length, v.width};
+}
+
+void CoSimulation::spawnAgent(int agent, int path, const CavState& state) {
+  if (agent < 0 || agent > agentCount()) throw Error("agent index " + std::to_string(agent) + " out of range");
+  if (path < 0 || path >= static_cast<int>(paths_.size())) throw Error("path index out of range");
+  if (agent == agentCount()) agents_.emplace_back();
+  Agent& a = agents_[agent];
+  if (!a.sumo_id.empty()) sumo_->removeVehicle(a.sumo_id);
+  a.sumo_id = "cav" + std::to_string(agent) + "." + std::to_string(a.generation++);
+  a.path = path;
+  a.state = state;
+  const ReferencePath& p = paths_[path];
+  std::string route = "route_" + a.sumo_id;
+  std::vector<std::string> edges;
+  const double max_distance = def_.route_horizon * dynamics_.def().vehicle.max_speed;
+  const int laps = p.is_loop ? 2 + static_cast<int>(max_distance / std::max(p.center_world.length(), 0.1)) : 1;
+  for (int lap = 0; lap < laps; ++lap)
+    edges.insert(edges.end(), p.edges.begin(), p.edges.end());
+  sumo_->addRoute(route, edges);
+  sumo_->addVehicle(a.sumo_id, route, def_.cav_type, "0", 0.0);
+  sumo_->detachFromSumoControl(a.sumo_id);
+  place(a);
+}
+
+void CoSimulation::place(const Agent& a) {
+  const ReferencePath& path = paths_[a.path];
+  const Vec2& centre = a.state.pose.position_world;
+  const ClosestPoint c = path.center_world.closest(centre);
+  const MapLane& lane = map_.lanes()[path.spanAt(path.center_world.arcLength(c)).lane];
+  const VehicleParams& v = dynamics_.def().vehicle;
+  const double yaw = a.state.pose.yaw;
+  const Vec2 front = centre + 0.5 * v.length * Vec2(std::cos(yaw), std::sin(yaw));
+  // Internal lanes cannot be named as a target edge; SUMO maps onto the route's junction lane itself.
+  sumo_->placeVehicle(a.sumo_id, lane.internal ? "" : lane.edge_id, lane.index_on_edge, front, yaw,
+                      a.state.speed());
+}
+
+StepOutcome CoSimulation::step(const std::vector<CavCommand>& commands) {
+  if (commands.size() != agents_.size())
+    throw Error("got " + std::to_string(commands.size()) + " commands for " + std::to_string(agents_.size()) +
+                " agents");
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    try {
+      agents_[i].state = dynamics_.step(agents_[i].state, commands[i].speed, commands[i].steering);
+    } catch (const Error& e) {
+      throw Error("agent " + std::to_string(i) + ": " + e.what());
+    }
+  }
+  for (const Agent& a : agents_) place(a);
+  sumo_->step();
+  ++steps_;
+
+  StepOutcome out;
+  out.sumo_collisions = sumo_->collisions();
+  out.sumo_teleports = static_cast<int>(sumo_->teleportedIds().size());
+  readBackground();
+  keepBackground();
+
+  std::vector<OrientedBox> agent_boxes, vehicle_boxes;
+  std::vector<const CorridorBoundaries*> corridors;
+  for (int i = 0; i < agentCount(); ++i) {
+    agent_boxes.push_back(agentBox(i));
+    corridors.push_back(&paths_[agents_[i].path].corridor);
+  }
+  for (const BackgroundVehicle& b : background_) vehicle_boxes.push_back(b.box);
+  out.collisions = checkCollisions(agent_boxes, vehicle_boxes, corridors);
+  return out;
+}
+
+void CoSimulation::readBackground() {
+  std::unordered_set<std::string> arrived;
+  for (const std::string& id : sumo_->arrivedIds()) arrived.insert(id);
+  std::vector<std::string> alive;
+  for (const std::string& id : background_ids_)
+    if (!arrived.count(id)) alive.push_back(id);
+  background_ids_ = std::move(alive);
+
+  std::unordered_set<std::string> running;
+  for (const std::string& id : sumo_->vehicleIds()) running.insert(id);
+  background_.clear();
+  for (const std::string& id : background_ids_) {
+    if (!running.count(id)) continue;  // loaded, waiting for insertion
+    VehicleData v = sumo_->vehicle(id);
+    Vec2 dir(std::cos(v.yaw), std::sin(v.yaw));
+    background_.push_back({id, OrientedBox{v.front_world - 0.5 * v.length * dir, v.yaw, v.length, v.width},
+                           v.speed * dir});
+  }
+}
+
+void CoSimulation::keepBackground() {
+  if (route_ids_.empty()) return;
+  std::uniform_int_distribution<std::size_t> pick(0, route_ids_.size() - 1);
+  while (static_cast<int>(background_ids_.size()) < def_.background_vehicles) {
+    std::string id = "bg" + std::to_string(background_serial_++);
+    sumo_->addVehicle(id, route_ids_[pick(rng_)], def_.cav_type, "random_free", 0.0);
+    background_ids_.push_back(id);
+  }
+}
+
+}  // namespace xpmarl

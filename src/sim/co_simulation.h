@@ -1,0 +1,98 @@
+#pragma once
+// One co-simulation: SUMO runs the network, background traffic and its collision bookkeeping; we own the
+// CAVs. Every step each CAV's command goes through CavDynamics and the result is placed in SUMO on its own
+// path's lane (so SUMO-driven vehicles see it and react), SUMO advances one step, and collisions are
+// detected geometrically (ours) next to SUMO's own list.
+// Agents are numbered 0..n-1. Re-spawning an agent gives it a new SUMO vehicle ("cav<i>.<generation>").
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "geometry/oriented_box.h"
+#include "map/road_map.h"
+#include "sim/cav_dynamics.h"
+#include "sim/collision_checker.h"
+#include "sim/sumo_bridge.h"
+
+namespace xpmarl {
+
+struct CoSimulationDef {
+  SumoConnectionDef sumo;
+  CavDynamicsDef dynamics;
+  std::string cav_type = "cpm_lab";         // SUMO vType of CAVs and background vehicles
+  double route_horizon = 60;                // s: a CAV's SUMO route on a loop holds enough laps for this long
+  int background_vehicles = 0;              // SUMO-driven vehicles kept on the net
+  std::uint64_t seed = 0;                   // background route choice
+};
+
+struct CavCommand {
+  double speed = 0;     // m/s
+  double steering = 0;  // rad
+};
+
+struct BackgroundVehicle {
+  std::string id;
+  OrientedBox box;        // centre, yaw, size (SUMO's front bumper moved back by half the length)
+  Vec2 velocity_world{0, 0};
+};
+
+struct StepOutcome {
+  CollisionReport collisions;               // ours; vehicle indices refer to background()
+  std::vector<SumoCollision> sumo_collisions;
+  int sumo_teleports = 0;
+};
+
+class CoSimulation {
+ public:
+  explicit CoSimulation(const CoSimulationDef& def);
+  ~CoSimulation();
+  CoSimulation(const CoSimulation&) = delete;
+  CoSimulation& operator=(const CoSimulation&) = delete;
+
+  SumoBridge& sumo() { return *sumo_; }
+  const RoadMap& map() const { return map_; }
+  // One path per route loaded from the route files, in route-id order.
+  const std::vector<ReferencePath>& paths() const { return paths_; }
+  int pathIndex(const std::string& route_id) const;  // throws Error for an unknown route
+  const CavDynamics& dynamics() const { return dynamics_; }
+
+  // Places agent `agent` (0..agentCount(); agentCount() appends a new one) on path `path` in `state`.
+  void spawnAgent(int agent, int path, const CavState& state);
+  int agentCount() const { return static_cast<int>(agents_.size()); }
+  const CavState& agentState(int agent) const { return agents_.at(agent).state; }
+  int agentPath(int agent) const { return agents_.at(agent).path; }
+  const std::string& agentSumoId(int agent) const { return agents_.at(agent).sumo_id; }
+  OrientedBox agentBox(int agent) const;
+  const std::vector<BackgroundVehicle>& background() const { return background_; }
+
+  // commands: one per agent. Throws Error for a wrong count or a non-finite command (naming the agent).
+  StepOutcome step(const std::vector<CavCommand>& commands);
+  int stepCount() const { return steps_; }
+
+ private:
+  struct Agent {
+    std::string sumo_id;
+    int path = -1;
+    int generation = 0;
+    CavState state;
+  };
+  void place(const Agent& agent);
+  void keepBackground();
+  void readBackground();
+
+  CoSimulationDef def_;
+  CavDynamics dynamics_;
+  std::unique_ptr<SumoBridge> sumo_;
+  RoadMap map_;
+  std::vector<ReferencePath> paths_;
+  std::vector<std::string> route_ids_;
+  std::vector<Agent> agents_;
+  std::vector<BackgroundVehicle> background_;
+  std::vector<std::string> background_ids_;
+  int background_serial_ = 0;
+  std::mt19937_64 rng_;
+  int steps_ = 0;
+};
+
+}  // namespace xpmarl

@@ -1,0 +1,156 @@
+// The SumoBridge implementation, written once for both SUMO client libraries. Included by
+// sumo_bridge_libsumo.cpp and sumo_bridge_libtraci.cpp, which define namespace `sumo_api` as an alias of
+// `libsumo` or `libtraci` (the two expose the same API) and XPMARL_BRIDGE_CLASS.
+// Not a header: the two client libraries cannot share a translation unit.
+
+namespace xpmarl {
+namespace {
+
+Vec2 toVec2(const libsumo::TraCIPosition& p) { return Vec2(p.x, p.y); }
+
+class XPMARL_BRIDGE_CLASS final : public SumoBridge {
+ public:
+  XPMARL_BRIDGE_CLASS() = default;
+  ~XPMARL_BRIDGE_CLASS() override { close(); }
+
+  void markOpen() { open_ = true; }
+
+  std::string version() override {
+    return guard("Simulation.getVersion", "", [&] { return sumo_api::Simulation::getVersion().second; });
+  }
+  void step() override {
+    guard("Simulation.step", "", [&] { sumo_api::Simulation::step(); });
+  }
+  double time() override {
+    return guard("Simulation.getTime", "", [&] { return sumo_api::Simulation::getTime(); });
+  }
+
+  std::vector<LaneData> lanes() override {
+    return guard("Lane", "", [&] {
+      std::vector<LaneData> out;
+      for (const std::string& id : sumo_api::Lane::getIDList()) {
+        LaneData lane;
+        lane.id = id;
+        lane.edge_id = sumo_api::Lane::getEdgeID(id);
+        lane.internal = !id.empty() && id[0] == ':';
+        for (const auto& p : sumo_api::Lane::getShape(id).value) lane.shape_world.push_back(toVec2(p));
+        lane.width = sumo_api::Lane::getWidth(id);
+        lane.length = sumo_api::Lane::getLength(id);
+        for (const auto& c : sumo_api::Lane::getLinks(id)) lane.links.push_back({c.approachedLane, c.approachedInternal});
+        out.push_back(std::move(lane));
+      }
+      return out;
+    });
+  }
+  std::string edgeParameter(const std::string& edge_id, const std::string& key) override {
+    return guard("Edge.getParameter", edge_id, [&] { return sumo_api::Edge::getParameter(edge_id, key); });
+  }
+  std::vector<std::string> routeIds() override {
+    return guard("Route.getIDList", "", [&] { return sumo_api::Route::getIDList(); });
+  }
+  std::vector<std::string> routeEdges(const std::string& route_id) override {
+    return guard("Route.getEdges", route_id, [&] { return sumo_api::Route::getEdges(route_id); });
+  }
+  std::string routeParameter(const std::string& route_id, const std::string& key) override {
+    return guard("Route.getParameter", route_id, [&] { return sumo_api::Route::getParameter(route_id, key); });
+  }
+  std::vector<std::string> vehicleTypeIds() override {
+    return guard("VehicleType.getIDList", "", [&] { return sumo_api::VehicleType::getIDList(); });
+  }
+
+  std::vector<std::string> vehicleIds() override {
+    return guard("Vehicle.getIDList", "", [&] { return sumo_api::Vehicle::getIDList(); });
+  }
+  VehicleData vehicle(const std::string& id) override {
+    return guard("Vehicle.get*", id, [&] {
+      VehicleData v;
+      v.id = id;
+      v.front_world = toVec2(sumo_api::Vehicle::getPosition(id));
+      v.yaw = sumoAngleToYaw(sumo_api::Vehicle::getAngle(id));
+      v.speed = sumo_api::Vehicle::getSpeed(id);
+      v.length = sumo_api::Vehicle::getLength(id);
+      v.width = sumo_api::Vehicle::getWidth(id);
+      v.lane_id = sumo_api::Vehicle::getLaneID(id);
+      return v;
+    });
+  }
+  void addVehicle(const std::string& id, const std::string& route_id, const std::string& type_id,
+                  const std::string& depart_pos, double depart_speed) override {
+    guard("Vehicle.add", id, [&] {
+      sumo_api::Vehicle::add(id, route_id, type_id, "now", "first", depart_pos, std::to_string(depart_speed));
+    });
+  }
+  void addRoute(const std::string& route_id, const std::vector<std::string>& edges) override {
+    guard("Route.add", route_id, [&] { sumo_api::Route::add(route_id, edges); });
+  }
+  void removeVehicle(const std::string& id) override {
+    guard("Vehicle.remove", id, [&] { sumo_api::Vehicle::remove(id); });
+  }
+  void detachFromSumoControl(const std::string& id) override {
+    guard("Vehicle.setSpeedMode", id, [&] {
+      sumo_api::Vehicle::setSpeedMode(id, 0);
+      sumo_api::Vehicle::setLaneChangeMode(id, 0);
+    });
+  }
+  void placeVehicle(const std::string& id, const std::string& edge_id, int lane_index, const Vec2& front_world,
+                    double yaw, double speed) override {
+    guard("Vehicle.moveToXY", id, [&] {
+      // keepRoute 3 = bit 0 (map onto the vehicle's own route only, so direction and lane stay those of its
+      // path) + bit 1 (keep the exact x,y even where it is off the lane centre or off the road).
+      sumo_api::Vehicle::moveToXY(id, edge_id, lane_index, front_world.x(), front_world.y(), yawToSumoAngle(yaw),
+                                  3, 1.0);
+      sumo_api::Vehicle::setSpeed(id, std::max(0.0, speed));
+    });
+  }
+  std::vector<SumoCollision> collisions() override {
+    return guard("Simulation.getCollisions", "", [&] {
+      std::vector<SumoCollision> out;
+      for (const auto& c : sumo_api::Simulation::getCollisions()) out.push_back({c.collider, c.victim, c.type, c.lane});
+      return out;
+    });
+  }
+  std::vector<std::string> teleportedIds() override {
+    return guard("Simulation.getStartingTeleportIDList", "",
+                 [&] { return sumo_api::Simulation::getStartingTeleportIDList(); });
+  }
+  std::vector<std::string> arrivedIds() override {
+    return guard("Simulation.getArrivedIDList", "", [&] { return sumo_api::Simulation::getArrivedIDList(); });
+  }
+  int pendingVehicleCount() override {
+    return guard("Simulation.getMinExpectedNumber", "", [&] {
+      return static_cast<int>(sumo_api::Simulation::getPendingVehicles().size());
+    });
+  }
+
+  void close() override {
+    if (!open_) return;
+    open_ = false;
+    try {
+      sumo_api::Simulation::close();
+    } catch (const std::exception&) {
+      // Closing a connection whose server already went away: nothing is left to release.
+    }
+    onClosed();
+  }
+
+ private:
+  template <class F>
+  auto guard(const char* call, const std::string& object, F&& f) -> decltype(f()) {
+    if (!open_) throw SumoError(std::string("SUMO ") + call + ": the simulation is closed");
+    try {
+      return f();
+    } catch (const libsumo::TraCIException& e) {
+      throw SumoError(std::string("SUMO ") + call + (object.empty() ? "" : " '" + object + "'") + ": " + e.what());
+    } catch (const libsumo::FatalTraCIError& e) {
+      open_ = false;
+      onClosed();
+      throw SumoError(std::string("SUMO connection lost in ") + call + ": " + e.what());
+    }
+  }
+  void onClosed();
+
+  bool open_ = false;
+};
+
+}  // namespace
+}  // namespace xpmarl

@@ -1,0 +1,38 @@
+// SUMO over TraCI (libtraci): a server started here (sumo / sumo-gui) or one already running elsewhere.
+#include <libsumo/libtraci.h>
+
+#include <algorithm>
+
+#include "sim/sumo_bridge_backends.h"
+
+namespace sumo_api = libtraci;
+#define XPMARL_BRIDGE_CLASS LibtraciBridge
+#include "sim/sumo_bridge_impl.inl"
+
+namespace xpmarl {
+
+void LibtraciBridge::onClosed() {}
+
+std::unique_ptr<SumoBridge> startLibtraci(const std::vector<std::string>& args, int port) {
+  try {
+    sumo_api::Simulation::start(args, port > 0 ? port : -1);
+  } catch (const std::exception& e) {
+    throw SumoError(std::string("could not start '") + args.front() + "': " + e.what());
+  }
+  auto bridge = std::make_unique<LibtraciBridge>();
+  bridge->markOpen();
+  return bridge;
+}
+
+std::unique_ptr<SumoBridge> connectLibtraci(const std::string& host, int port) {
+  try {
+    sumo_api::Simulation::init(port, 3, host);
+  } catch (const std::exception& e) {
+    throw SumoError("could not connect to SUMO at " + host + ":" + std::to_string(port) + ": " + e.what());
+  }
+  auto bridge = std::make_unique<LibtraciBridge>();
+  bridge->markOpen();
+  return bridge;
+}
+
+}  // namespace xpmarl
