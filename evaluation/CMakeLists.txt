@@ -1,3 +1,4 @@
 add_executable(xpmarl-bench-cosim bench_cosim.cpp)
 target_link_libraries(xpmarl-bench-cosim PRIVATE xpmarl_controllers)
 set_target_properties(xpmarl-bench-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(xpmarl-bench-cosim PRIVATE XPMARL_DEFAULT_NET_DIR="${CMAKE_SOURCE_DIR}/sumo_net")

@@ -38,6 +38,7 @@ double meanLateralOffset(const Polyline& reference, const Polyline& other) {
 // Reference points are taken every 2nd centre-line point (SPEC §1.8), which assumes lanelet-like spacing
 // (CPM: 0.08 m median, 0.19 m max). Longer segments, as in generated SUMO networks, are split evenly.
 constexpr double kMaxPointSpacing = 0.2;
+constexpr double kMinLaneLength = 1e-3;
 
 Polyline subdivided(const Polyline& line, double max_spacing) {
   const auto& p = line.points();
@@ -155,8 +156,11 @@ std::vector<int> RoadMap::internalChain(const std::string& via_lane) const {
   return chain;
 }
 
-ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<std::string>& route_edges) const {
-  if (route_edges.empty()) throw Error("route '" + name + "' has no edges");
+ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<std::string>& edges_in) const {
+  if (edges_in.empty()) throw Error("route '" + name + "' has no edges");
+  // A route that ends on its first edge again is the closed loop of the edges before.
+  std::vector<std::string> route_edges = edges_in;
+  if (route_edges.size() > 1 && route_edges.back() == route_edges.front()) route_edges.pop_back();
   for (const std::string& e : route_edges)
     if (!lanes_of_edge_.count(e)) throw Error("route '" + name + "': unknown edge '" + e + "'");
 
@@ -202,6 +206,9 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
   }
   std::vector<Polyline> centers, lefts, rights;
   for (int l : sequence) {
+    // A junction lane of (almost) no length, as at the joints of consecutive lanes, adds nothing to the
+    // centre line, and its bounds would be a single point cutting across the corridor.
+    if (lanes_[l].center_world.length() < kMinLaneLength) continue;
     centers.push_back(lanes_[l].center_world);
     lefts.push_back(left_bounds_[l]);
     rights.push_back(right_bounds_[l]);

@@ -44,9 +44,9 @@ class RoadMap {
   const Polyline& leftBoundary(int lane) const { return left_bounds_.at(lane); }
   const Polyline& rightBoundary(int lane) const { return right_bounds_.at(lane); }
 
-  // The path along a route's edges (internal lanes in between included); centre-line segments longer than
-  // 0.2 m are split evenly so that reference points keep lanelet-like spacing. A route whose last lane links
-  // back to its first lane is a loop. Throws Error naming the route if consecutive edges are not linked.
+  // The path along a route's edges (internal lanes in between included); a route whose last lane links
+  // back to its first lane, or whose last edge repeats its first, is a loop. Centre-line segments longer than
+  // 0.2 m are split evenly so that reference points keep lanelet-like spacing. Throws Error naming the route if consecutive edges are not linked.
   ReferencePath referencePath(const std::string& name, const std::vector<std::string>& route_edges) const;
 
  private:
