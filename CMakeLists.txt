@@ -14,12 +14,23 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
-# The library: every layer of src/ (geometry, map, sim, io, env, xp). Torch-free.
+# The library: every layer of src/ but rl (geometry, map, sim, io, env, xp). Torch-free.
 file(GLOB XPMARL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
+list(FILTER XPMARL_SOURCES EXCLUDE REGEX "/src/rl/")
 add_library(xpmarl STATIC ${XPMARL_SOURCES})
 target_include_directories(xpmarl PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(xpmarl PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       SUMO::libsumocpp SUMO::libtracicpp Threads::Threads)
+
+# The learning code (src/rl): the only place that includes LibTorch (12 s and 1.1 GB per translation unit).
+find_package(Torch REQUIRED)
+file(GLOB XPMARL_RL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/rl/*.cpp)
+if(XPMARL_RL_SOURCES)
+  add_library(xpmarl_rl STATIC ${XPMARL_RL_SOURCES})
+  target_link_libraries(xpmarl_rl PUBLIC xpmarl ${TORCH_LIBRARIES})
+  # LibTorch's headers are not warning-clean under -Wextra; keep our own code strict, theirs as system headers.
+  target_include_directories(xpmarl_rl SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
+endif()
 
 add_subdirectory(controllers)
 add_subdirectory(evaluation)

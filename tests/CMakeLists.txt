@@ -10,3 +10,13 @@ target_compile_definitions(xpmarl_tests PRIVATE
   XPMARL_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # Every test in its own process: libsumo holds one simulation per process.
 gtest_discover_tests(xpmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Tests of the learning code link LibTorch; they live apart so the main test binary stays torch-free.
+file(GLOB XPMARL_RL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rl/*_test.cpp)
+if(XPMARL_RL_TEST_SOURCES AND TARGET xpmarl_rl)
+  add_executable(xpmarl_rl_tests ${XPMARL_RL_TEST_SOURCES})
+  target_link_libraries(xpmarl_rl_tests PRIVATE xpmarl_rl GTest::gtest GTest::gtest_main)
+  target_compile_definitions(xpmarl_rl_tests PRIVATE
+    XPMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" XPMARL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(xpmarl_rl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
