@@ -1,0 +1,449 @@
+#include "io/run_config.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace xpmarl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh directory for the running test: XPMARL_BINARY_DIR/test-tmp/<suite>.<test>.
+std::string testDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(XPMARL_BINARY_DIR) / "test-tmp" /
+                       (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string writeFile(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+// parseCommandLine's problems, or an empty list if it accepted the arguments.
+std::vector<std::string> problemsOf(const std::vector<std::string>& args) {
+  try {
+    parseCommandLine(args);
+  } catch (const ConfigError& e) {
+    return e.problems;
+  }
+  return {};
+}
+
+using Lines = std::vector<std::string>;
+
+// A directory holding a dummy net and, beside it, the default route file.
+struct NetDir {
+  std::string dir, net, routes;
+};
+NetDir netWithDefaultRoutes() {
+  NetDir d;
+  d.dir = testDir();
+  d.net = writeFile(d.dir + "/map.net.xml", "<net/>\n");
+  d.routes = writeFile(d.dir + "/cpm_loops.rou.xml", "<routes/>\n");
+  return d;
+}
+
+TEST(RunConfigTest, DefaultsWithAValidNet) {
+  const NetDir d = netWithDefaultRoutes();
+  const ParsedCommandLine p = parseCommandLine({"--net", d.net});
+  EXPECT_FALSE(p.help);
+  const RunConfig& c = p.config;
+  EXPECT_EQ(c.net, d.net);
+  EXPECT_EQ(c.routes, Lines{d.routes});
+  EXPECT_TRUE(c.additional.empty());
+  EXPECT_EQ(c.agents, 15);
+  EXPECT_EQ(c.steps, 1200);
+  EXPECT_EQ(c.seed, 0u);
+  EXPECT_EQ(c.controller, "rule");
+  EXPECT_EQ(c.background, 0);
+  EXPECT_EQ(c.fcd_output, "");
+  EXPECT_EQ(c.metrics_output, "");
+  EXPECT_EQ(c.sumo_log, "");
+  EXPECT_FALSE(c.gui);
+  EXPECT_EQ(c.sumo_port, 0);
+  EXPECT_EQ(c.sumo_host, "127.0.0.1");
+  EXPECT_TRUE(c.vmas_drag);
+  EXPECT_EQ(c.cav_type, "cpm_lab");
+  EXPECT_TRUE(c.progress);
+}
+
+TEST(RunConfigTest, DefaultAdditionalFileBesideTheNet) {
+  const NetDir d = netWithDefaultRoutes();
+  const std::string vtypes = writeFile(d.dir + "/cpm_vtypes.add.xml", "<additional/>\n");
+  const RunConfig c = parseCommandLine({"--net=" + d.net}).config;
+  EXPECT_EQ(c.routes, Lines{d.routes});
+  EXPECT_EQ(c.additional, Lines{vtypes});
+}
+
+TEST(RunConfigTest, RoutesRequiredWithoutTheDefaultFile) {
+  const std::string dir = testDir();
+  const std::string net = writeFile(dir + "/map.net.xml", "<net/>\n");
+  EXPECT_EQ(problemsOf({"--net", net}), Lines{"--routes is required for this network (SUMO route files)"});
+  // An explicit route file replaces the default.
+  const std::string routes = writeFile(dir + "/mine.rou.xml", "<routes/>\n");
+  EXPECT_EQ(parseCommandLine({"--net", net, "--routes", routes}).config.routes, Lines{routes});
+}
+
+TEST(RunConfigTest, EveryOptionWithSeparateValues) {
+  const NetDir d = netWithDefaultRoutes();
+  const std::string r2 = writeFile(d.dir + "/b.rou.xml", "<routes/>\n");
+  const std::string add = writeFile(d.dir + "/t.add.xml", "<additional/>\n");
+  const RunConfig c = parseCommandLine({"--net", d.net, "--routes", d.routes + "," + r2, "--additional", add,
+                                        "--agents", "3", "--steps", "10", "--seed", "42", "--controller", "rule",
+                                        "--background", "4", "--fcd-output", d.dir + "/fcd.xml",
+                                        "--metrics-output", d.dir + "/m.json", "--sumo-log", d.dir + "/sumo.log",
+                                        "--gui", "--sumo-port", "9000", "--sumo-host", "example.org",
+                                        "--vmas-drag", "off", "--cav-type", "passenger", "--quiet"})
+                          .config;
+  EXPECT_EQ(c.net, d.net);
+  EXPECT_EQ(c.routes, (Lines{d.routes, r2}));
+  EXPECT_EQ(c.additional, Lines{add});
+  EXPECT_EQ(c.agents, 3);
+  EXPECT_EQ(c.steps, 10);
+  EXPECT_EQ(c.seed, 42u);
+  EXPECT_EQ(c.controller, "rule");
+  EXPECT_EQ(c.background, 4);
+  EXPECT_EQ(c.fcd_output, d.dir + "/fcd.xml");
+  EXPECT_EQ(c.metrics_output, d.dir + "/m.json");
+  EXPECT_EQ(c.sumo_log, d.dir + "/sumo.log");
+  EXPECT_TRUE(c.gui);
+  EXPECT_EQ(c.sumo_port, 9000);
+  EXPECT_EQ(c.sumo_host, "example.org");
+  EXPECT_FALSE(c.vmas_drag);
+  EXPECT_EQ(c.cav_type, "passenger");
+  EXPECT_FALSE(c.progress);
+}
+
+TEST(RunConfigTest, EveryOptionWithEqualsValues) {
+  const NetDir d = netWithDefaultRoutes();
+  const std::string r2 = writeFile(d.dir + "/b.rou.xml", "<routes/>\n");
+  const std::string add = writeFile(d.dir + "/t.add.xml", "<additional/>\n");
+  const RunConfig c = parseCommandLine({"--net=" + d.net, "--routes=" + r2 + ",," + d.routes, "--additional=" + add,
+                                        "--agents=7", "--steps=1", "--seed=2147483647", "--controller=rule",
+                                        "--background=0", "--fcd-output=" + d.dir + "/f.xml",
+                                        "--metrics-output=" + d.dir + "/m.json", "--sumo-log=" + d.dir + "/l.txt",
+                                        "--sumo-port=65535", "--sumo-host=10.0.0.2", "--vmas-drag=on",
+                                        "--cav-type=x"})
+                          .config;
+  EXPECT_EQ(c.net, d.net);
+  EXPECT_EQ(c.routes, (Lines{r2, d.routes}));  // empty list items are dropped
+  EXPECT_EQ(c.additional, Lines{add});
+  EXPECT_EQ(c.agents, 7);
+  EXPECT_EQ(c.steps, 1);
+  EXPECT_EQ(c.seed, 2147483647u);
+  EXPECT_EQ(c.background, 0);
+  EXPECT_EQ(c.fcd_output, d.dir + "/f.xml");
+  EXPECT_EQ(c.metrics_output, d.dir + "/m.json");
+  EXPECT_EQ(c.sumo_log, d.dir + "/l.txt");
+  EXPECT_FALSE(c.gui);
+  EXPECT_EQ(c.sumo_port, 65535);
+  EXPECT_EQ(c.sumo_host, "10.0.0.2");
+  EXPECT_TRUE(c.vmas_drag);
+  EXPECT_EQ(c.cav_type, "x");
+  EXPECT_TRUE(c.progress);
+}
+
+TEST(RunConfigTest, VmasDragValues) {
+  const NetDir d = netWithDefaultRoutes();
+  for (const char* on : {"on", "true", "1"})
+    EXPECT_TRUE(parseCommandLine({"--net", d.net, "--vmas-drag", on}).config.vmas_drag) << on;
+  for (const char* off : {"off", "false", "0"})
+    EXPECT_FALSE(parseCommandLine({"--net", d.net, "--vmas-drag", off}).config.vmas_drag) << off;
+  EXPECT_EQ(problemsOf({"--net", d.net, "--vmas-drag", "maybe"}), Lines{"--vmas-drag 'maybe': expected on or off"});
+}
+
+TEST(RunConfigTest, UnknownOptionAndStrayArgument) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--bogus"}), Lines{"unknown option '--bogus' (see --help)"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--bogus=3"}), Lines{"unknown option '--bogus' (see --help)"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "extra"}),
+            Lines{"unexpected argument 'extra' (options start with --; see --help)"});
+}
+
+TEST(RunConfigTest, MissingValueAndFlagWithValue) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--agents"}), Lines{"option '--agents' needs a value"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--config"}), Lines{"option '--config' needs a value"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--gui=yes"}), Lines{"option '--gui' takes no value"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--quiet=1"}), Lines{"option '--quiet' takes no value"});
+}
+
+TEST(RunConfigTest, AgentsAndStepsMustBePositiveIntegers) {
+  const NetDir d = netWithDefaultRoutes();
+  for (const std::string opt : {"agents", "steps"}) {
+    for (const std::string bad : {"abc", "-1", "0", "3x", "1.5", "", "99999999999"})
+      EXPECT_EQ(problemsOf({"--net", d.net, "--" + opt + "=" + bad}),
+                Lines{"--" + opt + " '" + bad + "': expected an integer > 0"})
+          << opt << " " << bad;
+  }
+  EXPECT_EQ(parseCommandLine({"--net", d.net, "--agents", "1", "--steps", "2147483647"}).config.steps, 2147483647);
+}
+
+TEST(RunConfigTest, BackgroundZeroAllowedNegativeRejected) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(parseCommandLine({"--net", d.net, "--background", "0"}).config.background, 0);
+  EXPECT_EQ(parseCommandLine({"--net", d.net, "--background", "12"}).config.background, 12);
+  EXPECT_EQ(problemsOf({"--net", d.net, "--background", "-1"}),
+            Lines{"--background '-1': expected an integer >= 0"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--seed", "-5"}), Lines{"--seed '-5': expected an integer >= 0"});
+}
+
+TEST(RunConfigTest, SumoPortRange) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-port", "0"}), Lines{"--sumo-port '0': expected a port 1..65535"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-port", "70000"}),
+            Lines{"--sumo-port '70000': expected a port 1..65535"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-port", "65536"}),
+            Lines{"--sumo-port '65536': expected a port 1..65535"});
+  EXPECT_EQ(parseCommandLine({"--net", d.net, "--sumo-port", "1"}).config.sumo_port, 1);
+}
+
+TEST(RunConfigTest, RemoteSumoNeedsNoNet) {
+  const RunConfig c = parseCommandLine({"--sumo-port", "8813"}).config;
+  EXPECT_EQ(c.sumo_port, 8813);
+  EXPECT_EQ(c.net, "");
+  EXPECT_TRUE(c.routes.empty());
+  // With --gui the port is sumo-gui's, so the net is required again.
+  EXPECT_EQ(problemsOf({"--sumo-port", "8813", "--gui"}),
+            (Lines{"--net is required (a SUMO .net.xml file)", "--routes is required for this network (SUMO route files)"}));
+}
+
+TEST(RunConfigTest, UnknownController) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "xp-marl"}),
+            Lines{"--controller 'xp-marl': unknown controller (known: rule)"});
+}
+
+TEST(RunConfigTest, EmptyCavTypeRejected) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--cav-type="}), Lines{"--cav-type must not be empty"});
+}
+
+TEST(RunConfigTest, NetFileProblems) {
+  const std::string dir = testDir();
+  const std::string routes = writeFile(dir + "/r.rou.xml", "<routes/>\n");
+  const std::string missing = dir + "/missing.net.xml";
+  EXPECT_EQ(problemsOf({"--net", missing, "--routes", routes}),
+            Lines{"--net '" + missing + "': No such file or directory"});
+  const std::string empty = writeFile(dir + "/empty.net.xml", "");
+  EXPECT_EQ(problemsOf({"--net", empty, "--routes", routes}), Lines{"--net '" + empty + "': the file is empty"});
+  const std::string sub = dir + "/sub";
+  fs::create_directories(sub);
+  EXPECT_EQ(problemsOf({"--net", sub, "--routes", routes}), Lines{"--net '" + sub + "': not a regular file"});
+  // Route and additional files get the same checks.
+  EXPECT_EQ(problemsOf({"--net", writeFile(dir + "/ok.net.xml", "x"), "--routes", empty, "--additional", sub}),
+            (Lines{"--routes '" + empty + "': the file is empty", "--additional '" + sub + "': not a regular file"}));
+}
+
+TEST(RunConfigTest, UnreadableNetFile) {
+  if (geteuid() == 0) GTEST_SKIP() << "root can read files without read permission";
+  const std::string dir = testDir();
+  const std::string routes = writeFile(dir + "/r.rou.xml", "<routes/>\n");
+  const std::string net = writeFile(dir + "/locked.net.xml", "<net/>\n");
+  ASSERT_EQ(chmod(net.c_str(), 0), 0);
+  EXPECT_EQ(problemsOf({"--net", net, "--routes", routes}), Lines{"--net '" + net + "': not readable"});
+  chmod(net.c_str(), 0644);
+}
+
+TEST(RunConfigTest, OutputPathProblems) {
+  const NetDir d = netWithDefaultRoutes();
+  const std::string nowhere = d.dir + "/no-such-dir/fcd.xml";
+  EXPECT_EQ(problemsOf({"--net", d.net, "--fcd-output", nowhere}),
+            Lines{"--fcd-output '" + nowhere + "': directory '" + d.dir + "/no-such-dir' does not exist"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--metrics-output", d.dir}),
+            Lines{"--metrics-output '" + d.dir + "': is a directory"});
+  const std::string log = d.dir + "/nope/sumo.log";
+  EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-log", log}),
+            Lines{"--sumo-log '" + log + "': directory '" + d.dir + "/nope' does not exist"});
+  // An existing file in a writable directory is fine (it will be replaced).
+  const std::string existing = writeFile(d.dir + "/old.json", "{}");
+  EXPECT_EQ(parseCommandLine({"--net", d.net, "--metrics-output", existing}).config.metrics_output, existing);
+}
+
+TEST(RunConfigTest, SeveralProblemsReportedTogether) {
+  const std::string dir = testDir();
+  const std::string missing = dir + "/missing.net.xml";
+  const Lines problems = problemsOf({"--agents", "0", "--bogus", "--steps", "x", "--sumo-port", "0", "--net",
+                                     missing, "--fcd-output", dir + "/a/b.xml"});
+  EXPECT_EQ(problems, (Lines{"unknown option '--bogus' (see --help)",
+                             "--agents '0': expected an integer > 0",
+                             "--steps 'x': expected an integer > 0",
+                             "--sumo-port '0': expected a port 1..65535",
+                             "--net '" + missing + "': No such file or directory",
+                             "--routes is required for this network (SUMO route files)",
+                             "--fcd-output '" + dir + "/a/b.xml': directory '" + dir + "/a' does not exist"}));
+  EXPECT_EQ(problems.size(), 7u);
+  // The exception's message holds every problem, one per line.
+  try {
+    parseCommandLine({"--agents", "0", "--steps", "x"});
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.problems.size(), 4u);
+    std::string joined = e.problems[0];
+    for (std::size_t i = 1; i < e.problems.size(); ++i) joined += "\n" + e.problems[i];
+    EXPECT_EQ(std::string(e.what()), joined);
+  }
+  // A ConfigError is an xpmarl::Error.
+  EXPECT_THROW(parseCommandLine({}), Error);
+}
+
+TEST(RunConfigTest, ConfigFileSetsValues) {
+  const NetDir d = netWithDefaultRoutes();
+  const std::string r2 = writeFile(d.dir + "/b.rou.xml", "<routes/>\n");
+  nlohmann::json j{{"net", d.net},
+                   {"routes", {d.routes, r2}},
+                   {"agents", 7},
+                   {"steps", 30},
+                   {"seed", 5},
+                   {"background", 2},
+                   {"fcd_output", d.dir + "/fcd.xml"},
+                   {"metrics-output", d.dir + "/m.json"},
+                   {"gui", true},
+                   {"sumo_port", 1234},
+                   {"vmas_drag", false},
+                   {"cav_type", "t"},
+                   {"quiet", true}};
+  const std::string file = writeFile(d.dir + "/run.json", j.dump());
+  const RunConfig c = parseCommandLine({"--config", file}).config;
+  EXPECT_EQ(c.net, d.net);
+  EXPECT_EQ(c.routes, (Lines{d.routes, r2}));
+  EXPECT_EQ(c.agents, 7);
+  EXPECT_EQ(c.steps, 30);
+  EXPECT_EQ(c.seed, 5u);
+  EXPECT_EQ(c.background, 2);
+  EXPECT_EQ(c.fcd_output, d.dir + "/fcd.xml");
+  EXPECT_EQ(c.metrics_output, d.dir + "/m.json");
+  EXPECT_TRUE(c.gui);
+  EXPECT_EQ(c.sumo_port, 1234);
+  EXPECT_FALSE(c.vmas_drag);
+  EXPECT_EQ(c.cav_type, "t");
+  EXPECT_FALSE(c.progress);
+  // "vmas_drag" as a string and false flags are accepted too.
+  const std::string file2 =
+      writeFile(d.dir + "/run2.json", R"({"net": ")" + d.net + R"(", "vmas_drag": "off", "gui": false, "quiet": false})");
+  const RunConfig c2 = parseCommandLine({"--config=" + file2}).config;
+  EXPECT_FALSE(c2.vmas_drag);
+  EXPECT_FALSE(c2.gui);
+  EXPECT_TRUE(c2.progress);
+}
+
+TEST(RunConfigTest, CommandLineOverridesConfigFile) {
+  const NetDir d = netWithDefaultRoutes();
+  const std::string file =
+      writeFile(d.dir + "/run.json", R"({"net": ")" + d.net + R"(", "agents": 7, "steps": 30, "seed": 5})");
+  // The command line wins whether it comes before or after --config.
+  const RunConfig a = parseCommandLine({"--config", file, "--agents", "9"}).config;
+  EXPECT_EQ(a.agents, 9);
+  EXPECT_EQ(a.steps, 30);
+  EXPECT_EQ(a.seed, 5u);
+  const RunConfig b = parseCommandLine({"--steps=2", "--config", file}).config;
+  EXPECT_EQ(b.agents, 7);
+  EXPECT_EQ(b.steps, 2);
+}
+
+TEST(RunConfigTest, ConfigFileProblems) {
+  const NetDir d = netWithDefaultRoutes();
+  const std::string malformed = writeFile(d.dir + "/bad.json", "{ \"agents\": ");
+  const Lines p1 = problemsOf({"--net", d.net, "--config", malformed});
+  ASSERT_EQ(p1.size(), 1u);
+  EXPECT_EQ(p1[0].rfind("--config '" + malformed + "': not valid JSON (", 0), 0u) << p1[0];
+
+  const std::string array = writeFile(d.dir + "/array.json", "[1, 2]");
+  EXPECT_EQ(problemsOf({"--net", d.net, "--config", array}),
+            Lines{"--config '" + array + "': expected a JSON object of settings"});
+
+  const std::string unknown = writeFile(d.dir + "/unknown.json", R"({"agentz": 3, "config": "x.json"})");
+  EXPECT_EQ(problemsOf({"--net", d.net, "--config", unknown}),
+            (Lines{"--config '" + unknown + "': unknown setting 'agentz'",
+                   "--config '" + unknown + "': unknown setting 'config'"}));
+
+  const std::string types =
+      writeFile(d.dir + "/types.json", R"({"agents": 1.5, "gui": "yes", "routes": [1], "steps": {"n": 1}})");
+  EXPECT_EQ(problemsOf({"--net", d.net, "--config", types}),
+            (Lines{"--config '" + types + "': setting 'agents' has the wrong type",
+                   "--config '" + types + "': setting 'gui' has the wrong type",
+                   "--config '" + types + "': setting 'routes' has the wrong type",
+                   "--config '" + types + "': setting 'steps' has the wrong type"}));
+
+  const std::string values = writeFile(d.dir + "/values.json", R"({"agents": "many", "background": -2})");
+  EXPECT_EQ(problemsOf({"--net", d.net, "--config", values}),
+            (Lines{"--config '" + values + "': --agents 'many': expected an integer > 0",
+                   "--config '" + values + "': --background '-2': expected an integer >= 0"}));
+
+  const std::string missing = d.dir + "/missing.json";
+  EXPECT_EQ(problemsOf({"--net", d.net, "--config", missing}),
+            Lines{"--config '" + missing + "': No such file or directory"});
+}
+
+TEST(RunConfigTest, HelpSkipsValidation) {
+  for (const char* h : {"--help", "-h"}) {
+    const ParsedCommandLine p = parseCommandLine({"--agents", "abc", h, "--bogus"});
+    EXPECT_TRUE(p.help) << h;
+  }
+  const std::string text = usage();
+  for (const char* opt : {"--net FILE", "--routes FILES", "--additional FILES", "--agents N", "--steps N", "--seed N",
+                          "--controller NAME", "--background N", "--fcd-output FILE", "--metrics-output FILE",
+                          "--sumo-log FILE", "--gui", "--sumo-port PORT", "--sumo-host HOST", "--vmas-drag on|off",
+                          "--cav-type TYPE", "--quiet", "--config FILE", "--help"})
+    EXPECT_NE(text.find(opt), std::string::npos) << opt;
+  EXPECT_EQ(text.rfind("usage: xpmarl-sumo --net FILE [options]\n", 0), 0u);
+}
+
+TEST(RunConfigTest, ToJsonHoldsTheMainFields) {
+  const NetDir d = netWithDefaultRoutes();
+  const RunConfig c = parseCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
+                                        "--background", "3", "--fcd-output", d.dir + "/f.xml", "--sumo-port", "4321",
+                                        "--vmas-drag", "off"})
+                          .config;
+  const nlohmann::json j = toJson(c);
+  EXPECT_EQ(j.at("net"), d.net);
+  EXPECT_EQ(j.at("routes"), nlohmann::json::array({d.routes}));
+  EXPECT_EQ(j.at("additional"), nlohmann::json::array());
+  EXPECT_EQ(j.at("agents"), 4);
+  EXPECT_EQ(j.at("steps"), 99);
+  EXPECT_EQ(j.at("seed"), 17);
+  EXPECT_EQ(j.at("controller"), "rule");
+  EXPECT_EQ(j.at("background"), 3);
+  EXPECT_EQ(j.at("fcd_output"), d.dir + "/f.xml");
+  EXPECT_EQ(j.at("metrics_output"), "");
+  EXPECT_EQ(j.at("sumo_log"), "");
+  EXPECT_EQ(j.at("gui"), false);
+  EXPECT_EQ(j.at("sumo_port"), 4321);
+  EXPECT_EQ(j.at("sumo_host"), "127.0.0.1");
+  EXPECT_EQ(j.at("vmas_drag"), false);
+  EXPECT_EQ(j.at("cav_type"), "cpm_lab");
+}
+
+TEST(RunConfigTest, ToJsonReadsBackAsConfigFile) {
+  const NetDir d = netWithDefaultRoutes();
+  const RunConfig c = parseCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
+                                        "--background", "3", "--fcd-output", d.dir + "/f.xml", "--sumo-port", "4321",
+                                        "--sumo-host", "h", "--vmas-drag", "off", "--gui", "--cav-type", "k"})
+                          .config;
+  const std::string file = writeFile(d.dir + "/resolved.json", toJson(c).dump(2));
+  const RunConfig back = parseCommandLine({"--config", file}).config;
+  EXPECT_EQ(toJson(back), toJson(c));
+  EXPECT_EQ(back.net, c.net);
+  EXPECT_EQ(back.routes, c.routes);
+  EXPECT_EQ(back.agents, 4);
+  EXPECT_EQ(back.steps, 99);
+  EXPECT_EQ(back.seed, 17u);
+  EXPECT_EQ(back.background, 3);
+  EXPECT_EQ(back.sumo_port, 4321);
+  EXPECT_TRUE(back.gui);
+  EXPECT_FALSE(back.vmas_drag);
+}
+
+}  // namespace
+}  // namespace xpmarl
