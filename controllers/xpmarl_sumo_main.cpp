@@ -35,6 +35,7 @@ void printSummary(const xpmarl::RunResult& r, const xpmarl::RunConfig& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bool progress_open = false;
   try {
     xpmarl::ParsedCommandLine parsed = xpmarl::parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
     if (parsed.help) {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     }
     const xpmarl::RunConfig& config = parsed.config;
     auto controller = makeController(config);
+    progress_open = config.progress;
     xpmarl::RunResult result = xpmarl::runSession(config, *controller, &std::cerr);
     printSummary(result, config);
     if (!config.metrics_output.empty())
@@ -52,7 +54,8 @@ int main(int argc, char** argv) {
     for (const auto& p : e.problems) std::cerr << "xpmarl-sumo: error: " << p << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "\nxpmarl-sumo: error: " << e.what() << "\n";
+    // A progress line may be open on stderr: end it before the error.
+    std::cerr << (progress_open ? "\n" : "") << "xpmarl-sumo: error: " << e.what() << "\n";
     return 2;
   }
 }

@@ -215,6 +215,10 @@ void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std
       problems.push_back("--config '" + path + "': unknown setting '" + key + "'");
       continue;
     }
+    if (name == "sumo-port" && value.is_number_integer() && value.get<long long>() == 0) {
+      config.sumo_port = 0;  // a resolved config of an embedded run says 0: no server
+      continue;
+    }
     std::string text;
     if (!jsonToText(value, *s, text)) {
       problems.push_back("--config '" + path + "': setting '" + key + "' has the wrong type");
@@ -320,8 +324,8 @@ std::string usage() {
     std::string left = std::string("  --") + s.name + (s.arg ? std::string(" ") + s.arg : "");
     out << left << std::string(left.size() < 26 ? 26 - left.size() : 1, ' ') << s.help << "\n";
   }
-  out << "  --config FILE             JSON file with the same settings (keys: option names with _)\n"
-         "  --help                    this text\n";
+  out << "  --config FILE           JSON file with the same settings (keys: option names with _)\n"
+         "  --help                  this text\n";
   return out.str();
 }
 
@@ -341,7 +345,8 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"sumo_port", c.sumo_port},
                         {"sumo_host", c.sumo_host},
                         {"vmas_drag", c.vmas_drag},
-                        {"cav_type", c.cav_type}};
+                        {"cav_type", c.cav_type},
+                        {"quiet", !c.progress}};
 }
 
 }  // namespace xpmarl

@@ -39,6 +39,7 @@ double meanLateralOffset(const Polyline& reference, const Polyline& other) {
 // (CPM: 0.08 m median, 0.19 m max). Longer segments, as in generated SUMO networks, are split evenly.
 constexpr double kMaxPointSpacing = 0.2;
 constexpr double kMinLaneLength = 1e-3;
+constexpr double kDedupTolerance = 1e-4;  // SPEC §1.5
 
 Polyline subdivided(const Polyline& line, double max_spacing) {
   const auto& p = line.points();
@@ -160,7 +161,8 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
   if (edges_in.empty()) throw Error("route '" + name + "' has no edges");
   // A route that ends on its first edge again is the closed loop of the edges before.
   std::vector<std::string> route_edges = edges_in;
-  if (route_edges.size() > 1 && route_edges.back() == route_edges.front()) route_edges.pop_back();
+  const bool closed_by_repeat = route_edges.size() > 1 && route_edges.back() == route_edges.front();
+  if (closed_by_repeat) route_edges.pop_back();
   for (const std::string& e : route_edges)
     if (!lanes_of_edge_.count(e)) throw Error("route '" + name + "': unknown edge '" + e + "'");
 
@@ -196,6 +198,9 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
   for (const LaneLink& link : lanes_[chosen.back()].links)
     if (link.to_lane == lanes_[chosen.front()].id) closing = &link;
   path.is_loop = closing != nullptr;
+  if (closed_by_repeat && !closing)
+    throw Error("route '" + name + "': edge '" + route_edges.back() + "' has no link to edge '" +
+                route_edges.front() + "'");
 
   std::vector<int> sequence;  // every lane in driving order, internal ones included
   for (std::size_t k = 0; k < chosen.size(); ++k) {
@@ -204,29 +209,42 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
     if (next && !next->via_lane.empty())
       for (int l : internalChain(next->via_lane)) sequence.push_back(l);
   }
-  std::vector<Polyline> centers, lefts, rights;
+  // Centre line and spans together: a span runs from where its lane's first point lands on the joined
+  // centre line to its lane's last point, so straight jumps between lanes that do not touch count too.
+  std::vector<Vec2> center;
+  std::vector<Polyline> lefts, rights;
+  auto append = [&](const std::vector<Vec2>& points) {
+    for (const Vec2& p : points)
+      if (center.empty() || (p - center.back()).norm() > kDedupTolerance) center.push_back(p);
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> span_points;  // first/last point index per lane
+  std::vector<int> span_lanes;
   for (int l : sequence) {
     // A junction lane of (almost) no length, as at the joints of consecutive lanes, adds nothing to the
     // centre line, and its bounds would be a single point cutting across the corridor.
     if (lanes_[l].center_world.length() < kMinLaneLength) continue;
-    centers.push_back(lanes_[l].center_world);
+    const std::size_t first = center.empty() ? 0 : center.size() - 1;
+    append(lanes_[l].center_world.points());
+    span_points.push_back({first, center.size() - 1});
+    span_lanes.push_back(l);
     lefts.push_back(left_bounds_[l]);
     rights.push_back(right_bounds_[l]);
   }
+  if (span_lanes.empty()) throw Error("route '" + name + "' has no lane of non-zero length");
   if (path.is_loop) {
-    centers.push_back(Polyline({lanes_[chosen.front()].center_world.points().front()}));
+    append({lanes_[chosen.front()].center_world.points().front()});
     lefts.push_back(Polyline({left_bounds_[chosen.front()].points().front()}));
     rights.push_back(Polyline({right_bounds_[chosen.front()].points().front()}));
   }
-  path.center_world = subdivided(Polyline::concatenate(centers), kMaxPointSpacing);
-  path.corridor.left_world = Polyline::concatenate(lefts);
-  path.corridor.right_world = Polyline::concatenate(rights);
-  double s = 0;
-  for (int l : sequence) {
-    double len = lanes_[l].center_world.length();
-    path.spans.push_back({l, s, s + len});
-    s += len;
-  }
+  const std::size_t raw_points = center.size();
+  const Polyline joined(std::move(center));
+  path.corridor.left_world = Polyline::concatenate(lefts, kDedupTolerance);
+  path.corridor.right_world = Polyline::concatenate(rights, kDedupTolerance);
+  for (std::size_t k = 0; k < span_lanes.size(); ++k)
+    path.spans.push_back({span_lanes[k], joined.arcLengthAtVertex(span_points[k].first),
+                          joined.arcLengthAtVertex(span_points[k].second)});
+  if (path.is_loop && raw_points > 1) path.spans.back().s_end = joined.length();
+  path.center_world = subdivided(joined, kMaxPointSpacing);
   return path;
 }
 
