@@ -1,10 +1,11 @@
 #pragma once
-// A CAV controller strategy: given the current world, one command per agent. Learned policies and the
+// A CAV controller strategy: given the environment after its last step (observations, neighbours, the
+// co-simulation behind it), one command per agent. Learned policies and the
 // rule-based baseline share this interface; isLearned() keeps them apart in every report.
 #include <string>
 #include <vector>
 
-#include "sim/co_simulation.h"
+#include "env/xp_env.h"
 
 namespace xpmarl {
 
@@ -13,7 +14,7 @@ class Controller {
   virtual ~Controller() = default;
   virtual std::string name() const = 0;
   virtual bool isLearned() const = 0;
-  virtual std::vector<CavCommand> act(const CoSimulation& world) = 0;
+  virtual std::vector<CavCommand> act(const XpEnv& env) = 0;
 };
 
 }  // namespace xpmarl

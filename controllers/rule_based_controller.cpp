@@ -13,6 +13,8 @@ struct Obstacle {
 
 }  // namespace
 
+std::vector<CavCommand> RuleBasedController::act(const XpEnv& env) { return act(env.sim()); }
+
 std::vector<CavCommand> RuleBasedController::act(const CoSimulation& world) {
   const int n = world.agentCount();
   const VehicleParams& vehicle = world.dynamics().def().vehicle;

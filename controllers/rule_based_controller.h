@@ -20,7 +20,8 @@ class RuleBasedController final : public Controller {
   explicit RuleBasedController(RuleBasedControllerDef def = {}) : def_(def) {}
   std::string name() const override { return "rule-based (path following + gap keeping; not a learned policy)"; }
   bool isLearned() const override { return false; }
-  std::vector<CavCommand> act(const CoSimulation& world) override;
+  std::vector<CavCommand> act(const XpEnv& env) override;
+  std::vector<CavCommand> act(const CoSimulation& world);
 
  private:
   RuleBasedControllerDef def_;

@@ -1,7 +1,5 @@
 #include "run_session.h"
 
-#include "env/spawner.h"
-#include "geometry/intersection.h"
 #include "io/progress.h"
 
 namespace xpmarl {
@@ -14,87 +12,87 @@ CoSimulationDef coSimulationDef(const RunConfig& c) {
                  : (c.sumo_port > 0 ? SumoConnectionDef::Mode::Remote : SumoConnectionDef::Mode::Embedded);
   s.host = c.sumo_host;
   s.port = c.sumo_port;
-  s.net_file = c.net;
-  s.route_files = c.routes;
-  s.additional_files = c.additional;
   s.seed = static_cast<int>(c.seed % 2147483647ULL);
   s.fcd_output = c.fcd_output;
   s.log_file = c.sumo_log;
   def.dynamics.vmas_drag = c.vmas_drag;
-  def.cav_type = c.cav_type;
   def.background_vehicles = c.background;
   def.seed = c.seed * 2 + 1;  // background traffic: its own stream, apart from spawning
   def.route_horizon = c.steps * def.dynamics.dt;
   return def;
 }
 
-// Entry or exit contact of an open path: the box crosses the segment between the corridor's bounds at
-// the path's start or end (SPEC §6.1).
-bool touchesEntryOrExit(const ReferencePath& path, const OrientedBox& box) {
-  if (path.is_loop) return false;
-  const auto& l = path.corridor.left_world.points();
-  const auto& r = path.corridor.right_world.points();
-  if (l.empty() || r.empty()) return false;
-  return boxCrossesPolyline(box, Polyline({l.front(), r.front()})) ||
-         boxCrossesPolyline(box, Polyline({l.back(), r.back()}));
-}
-
-std::vector<Vec2> centresExcept(const CoSimulation& sim, int skip) {
-  std::vector<Vec2> out;
-  for (int i = 0; i < sim.agentCount(); ++i)
-    if (i != skip) out.push_back(sim.agentState(i).pose.position_world);
-  for (const BackgroundVehicle& b : sim.background()) out.push_back(b.box.center_world);
-  return out;
+std::string scenarioDirectory() {
+  // The shipped scenarios sit in sumo_net/scenarios of the source tree the program was built from.
+  return XPMARL_SCENARIO_DIR;
 }
 
 }  // namespace
 
-RunResult runSession(const RunConfig& config, Controller& controller, std::ostream* progress) {
-  CoSimulation sim(coSimulationDef(config));
+Scenario resolveScenario(RunConfig& config) {
+  Scenario s;
+  if (config.scenario.empty()) {
+    // A generic run is one episode of --steps steps: the scenario's own limit never ends it.
+    s = genericScenario(config.net, config.routes, config.additional, config.agents, config.steps + 1);
+  } else {
+    s = loadScenario(config.scenario, scenarioDirectory());
+    if (!config.net.empty()) s.net = config.net;
+    if (!config.routes.empty()) s.routes = config.routes;
+    if (!config.additional.empty()) s.additional = config.additional;
+    if (config.agents > 0) s.agents = config.agents;
+    if (config.steps <= 0) config.steps = s.episode_steps - 1;  // SPEC §8: 1199 recorded steps of 1200
+    config.net = s.net;
+    config.routes = s.routes;
+    config.additional = s.additional;
+    config.agents = s.agents;
+    std::vector<std::string> problems;
+    for (const auto& f : std::vector<std::string>{s.net}) checkReadableFile("scenario net", f, problems);
+    for (const auto& f : s.routes) checkReadableFile("scenario routes", f, problems);
+    for (const auto& f : s.additional) checkReadableFile("scenario additional", f, problems);
+    if (!problems.empty()) throw ConfigError(problems);
+  }
+  if (config.cav_type != "cpm_lab") s.vehicle_type = config.cav_type;
+  return s;
+}
+
+RunResult runSession(const RunConfig& config_in, Controller& controller, std::ostream* progress) {
+  RunConfig config = config_in;
+  EnvDef def;
+  def.scenario = resolveScenario(config);
+  def.cosim = coSimulationDef(config);
+  XpEnv env(def);
   RunResult result;
-  result.sumo_version = sim.sumo().version();
+  result.config = config;
+  result.scenario = def.scenario.name;
+  result.sumo_version = env.sim().sumo().version();
   result.controller = controller.name();
   result.learned_policy = controller.isLearned();
 
-  std::vector<int> candidates;
-  for (std::size_t p = 0; p < sim.paths().size(); ++p) candidates.push_back(static_cast<int>(p));
-  Spawner spawner(SpawnRule{}, config.seed);
-  for (int i = 0; i < config.agents; ++i) {
-    Spawn s = spawner.draw(sim.paths(), candidates, centresExcept(sim, -1));
-    sim.spawnAgent(i, s.path, s.state);
-  }
-
+  std::uint64_t episode = 0;
+  env.reset(config.seed);
   RunMetrics metrics;
   ProgressLine line(config.progress ? progress : nullptr, config.steps, "steps");
   for (int t = 0; t < config.steps; ++t) {
-    StepOutcome out = sim.step(controller.act(sim));
-    std::vector<double> speeds, distances;
-    for (int i = 0; i < sim.agentCount(); ++i) {
-      const CavState& s = sim.agentState(i);
-      speeds.push_back(s.speed());
-      distances.push_back(sim.paths()[sim.agentPath(i)].center_world.distance(s.pose.position_world));
-    }
-    metrics.record(out.collisions, speeds, distances);
-    result.sumo_collisions += static_cast<std::int64_t>(out.sumo_collisions.size());
-    result.sumo_teleports += out.sumo_teleports;
-    for (int i = 0; i < sim.agentCount(); ++i) {
-      const bool collided = out.collisions.agent_agent[i] || out.collisions.agent_lane[i] ||
-                            out.collisions.agent_vehicle[i];
-      if (!collided && !touchesEntryOrExit(sim.paths()[sim.agentPath(i)], sim.agentBox(i))) continue;
-      Spawn s = spawner.draw(sim.paths(), candidates, centresExcept(sim, i));
-      sim.spawnAgent(i, s.path, s.state);
-      ++result.respawns;
+    const EnvStep& st = env.step(controller.act(env));
+    metrics.record(st.collisions, st.speeds, st.centerline_distances);
+    result.sumo_collisions += static_cast<std::int64_t>(st.sumo_collisions.size());
+    for (bool r : st.respawned) result.respawns += r;
+    for (double r : st.rewards) result.reward_sum += r;
+    if (st.done && t + 1 < config.steps) {
+      ++result.episodes;
+      env.reset(config.seed + 1000003ULL * ++episode);
     }
     line.update(t + 1);
   }
   line.finish(config.steps);
   result.wall_seconds = line.elapsedSeconds();
   result.metrics = metrics.summary();
-  sim.sumo().close();
+  env.sim().sumo().close();
   return result;
 }
 
-nlohmann::json toJson(const RunResult& r, const RunConfig& config) {
+nlohmann::json toJson(const RunResult& r) {
+  const RunConfig& config = r.config;
   const RunMetricsSummary& m = r.metrics;
   return nlohmann::json{{"steps", m.steps},
                         {"agents", config.agents},
@@ -109,8 +107,10 @@ nlohmann::json toJson(const RunResult& r, const RunConfig& config) {
                         {"mean_speed", m.mean_speed},
                         {"mean_centerline_distance", m.mean_centerline_distance},
                         {"sumo_collisions", r.sumo_collisions},
-                        {"sumo_teleports", r.sumo_teleports},
                         {"respawns", r.respawns},
+                        {"scenario", r.scenario},
+                        {"episodes", r.episodes + 1},
+                        {"mean_reward_per_agent_step", m.steps > 0 ? r.reward_sum / (double(m.steps) * config.agents) : 0.0},
                         {"sumo_version", r.sumo_version},
                         {"seed", config.seed},
                         {"wall_seconds", r.wall_seconds},

@@ -1,7 +1,8 @@
 #pragma once
-// One `xpmarl-sumo` run: SUMO started as configured, agents spawned as in SPEC §3.1 (minimum spacing
-// 0.2147 m), `steps` control steps with the testing rules of §3.2 (an agent in a collision, or touching
-// the entry/exit of an open path, is re-spawned at once; the others keep running), metrics as in §6.2.
+// One `xpmarl-sumo` run: an XpEnv on the configured scenario (a generic one from --net/--routes: testing
+// rules of SPEC §3.2, i.e. an agent in a collision or at the entry/exit of an open path is re-spawned at
+// once and the others keep running), `steps` control steps, metrics as in §6.2. Under training rules an
+// episode that ends is followed by a full reset with a seed derived from the run seed.
 #include <ostream>
 #include <string>
 
@@ -9,15 +10,19 @@
 
 #include "controller.h"
 #include "env/run_metrics.h"
+#include "env/scenario.h"
 #include "io/run_config.h"
 
 namespace xpmarl {
 
 struct RunResult {
+  RunConfig config;  // resolved: the scenario's values filled in
   RunMetricsSummary metrics;
   std::int64_t sumo_collisions = 0;  // SUMO's own collision records (its lane-based check)
-  std::int64_t sumo_teleports = 0;
   std::int64_t respawns = 0;
+  std::int64_t episodes = 0;  // full resets after the first
+  double reward_sum = 0;
+  std::string scenario;
   std::string sumo_version;
   std::string controller;
   bool learned_policy = false;
@@ -26,6 +31,8 @@ struct RunResult {
 
 // progress: where the progress line goes (nullptr: none).
 RunResult runSession(const RunConfig& config, Controller& controller, std::ostream* progress);
-nlohmann::json toJson(const RunResult& result, const RunConfig& config);
+nlohmann::json toJson(const RunResult& result);
+// Fills a scenario run's agents/steps/files into config (throws ConfigError for a bad scenario).
+Scenario resolveScenario(RunConfig& config);
 
 }  // namespace xpmarl

@@ -16,18 +16,20 @@ std::unique_ptr<xpmarl::Controller> makeController(const xpmarl::RunConfig& conf
   throw xpmarl::ConfigError({"--controller '" + config.controller + "': unknown controller"});
 }
 
-void printSummary(const xpmarl::RunResult& r, const xpmarl::RunConfig& c) {
+void printSummary(const xpmarl::RunResult& r) {
+  const xpmarl::RunConfig& c = r.config;
   const auto& m = r.metrics;
-  std::printf("xpmarl-sumo: %s, %d agents, %lld steps, seed %llu, %s\n", r.sumo_version.c_str(), c.agents,
-              static_cast<long long>(m.steps), static_cast<unsigned long long>(c.seed), c.net.c_str());
+  std::printf("xpmarl-sumo: %s, scenario %s, %d agents, %lld steps, seed %llu, %s\n", r.sumo_version.c_str(),
+              r.scenario.c_str(), c.agents, static_cast<long long>(m.steps), static_cast<unsigned long long>(c.seed),
+              c.net.c_str());
   std::printf("controller: %s\n", r.controller.c_str());
   std::printf("collision rate: agent-agent %.3f %%, agent-lane %.3f %%, total %.3f %%, agent-vehicle %.3f %%\n",
               m.collision_rate_agent_agent, m.collision_rate_agent_lane, m.collision_rate_total,
               m.collision_rate_agent_vehicle);
   std::printf("relative average speed %.2f %% (mean %.3f m/s), centre-line deviation %.2f %% (mean %.4f m)\n",
               m.relative_average_speed, m.mean_speed, m.centerline_deviation, m.mean_centerline_distance);
-  std::printf("SUMO collisions %lld, teleports %lld, respawns %lld, %.2f s wall (%.0f steps/s)\n",
-              static_cast<long long>(r.sumo_collisions), static_cast<long long>(r.sumo_teleports),
+  std::printf("SUMO collisions %lld, respawns %lld, %.2f s wall (%.0f steps/s)\n",
+              static_cast<long long>(r.sumo_collisions),
               static_cast<long long>(r.respawns), r.wall_seconds,
               r.wall_seconds > 0 ? static_cast<double>(m.steps) / r.wall_seconds : 0.0);
 }
@@ -46,9 +48,9 @@ int main(int argc, char** argv) {
     auto controller = makeController(config);
     progress_open = config.progress;
     xpmarl::RunResult result = xpmarl::runSession(config, *controller, &std::cerr);
-    printSummary(result, config);
+    printSummary(result);
     if (!config.metrics_output.empty())
-      xpmarl::writeFileAtomically(config.metrics_output, xpmarl::toJson(result, config).dump(2) + "\n");
+      xpmarl::writeFileAtomically(config.metrics_output, xpmarl::toJson(result).dump(2) + "\n");
     return 0;
   } catch (const xpmarl::ConfigError& e) {
     for (const auto& p : e.problems) std::cerr << "xpmarl-sumo: error: " << p << "\n";

@@ -236,9 +236,11 @@ TEST(RoadMapTest, ZeroLengthJointLaneAddsNoPoints) {
   for (const Vec2& q : p.corridor.left_world.points()) EXPECT_NEAR(q.y(), 0.05, 1e-12);
   ASSERT_EQ(p.corridor.right_world.size(), 3u);
   for (const Vec2& q : p.corridor.right_world.points()) EXPECT_NEAR(q.y(), -0.05, 1e-12);
-  ASSERT_EQ(p.spans.size(), 3u);
-  EXPECT_EQ(p.spans[1].lane, map.laneIndex(":J_0_0"));
-  EXPECT_EQ(p.spans[1].s_begin, p.spans[1].s_end);
+  // Nothing can stand on a lane of no length: it gets no span.
+  ASSERT_EQ(p.spans.size(), 2u);
+  EXPECT_EQ(p.spans[0].lane, map.laneIndex("A_0"));
+  EXPECT_EQ(p.spans[1].lane, map.laneIndex("B_0"));
+  EXPECT_EQ(p.spans[0].s_end, p.spans[1].s_begin);
   EXPECT_EQ(p.spanAt(0.5).lane, map.laneIndex("A_0"));
   EXPECT_EQ(p.spanAt(1.0).lane, map.laneIndex("B_0"));
   EXPECT_EQ(p.spanAt(1.5).lane, map.laneIndex("B_0"));

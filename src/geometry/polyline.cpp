@@ -32,17 +32,26 @@ bool Polyline::isClosed() const {
 ClosestPoint Polyline::closest(const Vec2& p) const {
   if (points_.empty()) throw Error("Polyline::closest on an empty polyline");
   if (points_.size() == 1) return {(p - points_[0]).norm(), 0, 0.0, points_[0]};
-  ClosestPoint best{std::numeric_limits<double>::infinity(), 0, 0.0, points_[0]};
-  for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
-    const Vec2& a = points_[i];
-    const Vec2 d = points_[i + 1] - a;
-    const double len2 = d.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 q = a + t * d;
-    const double dist = (p - q).norm();
-    if (dist < best.distance) best = {dist, i, t, q};  // strict: ties keep the lowest segment
+  // Hot path (several calls per agent and step): squared distances, one square root at the end.
+  std::size_t best_i = 0;
+  double best_t = 0.0, best_d2 = std::numeric_limits<double>::infinity();
+  const std::size_t segments = points_.size() - 1;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const double ax = points_[i].x(), ay = points_[i].y();
+    const double dx = points_[i + 1].x() - ax, dy = points_[i + 1].y() - ay;
+    const double px = p.x() - ax, py = p.y() - ay;
+    const double len2 = dx * dx + dy * dy;
+    const double t = len2 > 0.0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+    const double ex = px - t * dx, ey = py - t * dy;
+    const double d2 = ex * ex + ey * ey;
+    if (d2 < best_d2) {  // strict: ties keep the lowest segment
+      best_d2 = d2;
+      best_i = i;
+      best_t = t;
+    }
   }
-  return best;
+  const Vec2 q = points_[best_i] + best_t * (points_[best_i + 1] - points_[best_i]);
+  return {(p - q).norm(), best_i, best_t, q};
 }
 
 double Polyline::arcLength(const ClosestPoint& c) const {

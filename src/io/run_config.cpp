@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -31,8 +32,10 @@ bool isRegularFile(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+}  // namespace
+
 // An input file must exist, be readable and hold something.
-void checkInputFile(const std::string& what, const std::string& path, std::vector<std::string>& problems) {
+void checkReadableFile(const std::string& what, const std::string& path, std::vector<std::string>& problems) {
   struct stat st{};
   if (stat(path.c_str(), &st) != 0) {
     problems.push_back(what + " '" + path + "': " + std::strerror(errno));
@@ -44,6 +47,8 @@ void checkInputFile(const std::string& what, const std::string& path, std::vecto
     problems.push_back(what + " '" + path + "': the file is empty");
   }
 }
+
+namespace {
 
 // An output file's directory must exist and be writable.
 void checkOutputFile(const std::string& what, const std::string& path, std::vector<std::string>& problems) {
@@ -107,6 +112,8 @@ std::string setCount(int& field, const std::string& v, long long lo, const char*
 const std::vector<Setting>& settings() {
   static const std::vector<Setting> table{
       {"net", "FILE", "SUMO network (.net.xml)", [](RunConfig& c, const std::string& v) { c.net = v; return std::string(); }},
+      {"scenario", "NAME|FILE", "cpm_intersection, cpm_full, cpm_merge_in, cpm_merge_out, or a scenario JSON file",
+       [](RunConfig& c, const std::string& v) { c.scenario = v; return std::string(); }},
       {"routes", "FILES", "route files (comma-separated); default: cpm_loops.rou.xml beside the net",
        [](RunConfig& c, const std::string& v) { c.routes = splitList(v); return std::string(); }},
       {"additional", "FILES", "SUMO additional files, e.g. vehicle types; default: cpm_vtypes.add.xml beside the net",
@@ -187,9 +194,10 @@ bool jsonToText(const nlohmann::json& v, const Setting& s, std::string& out) {
   return false;
 }
 
-void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std::string>& problems) {
+void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std::string>& problems,
+                     std::vector<std::string>& explicit_names) {
   std::vector<std::string> file_problems;
-  checkInputFile("--config", path, file_problems);
+  checkReadableFile("--config", path, file_problems);
   if (!file_problems.empty()) {
     problems.insert(problems.end(), file_problems.begin(), file_problems.end());
     return;
@@ -215,6 +223,7 @@ void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std
       problems.push_back("--config '" + path + "': unknown setting '" + key + "'");
       continue;
     }
+    explicit_names.push_back(name);
     if (name == "sumo-port" && value.is_number_integer() && value.get<long long>() == 0) {
       config.sumo_port = 0;  // a resolved config of an embedded run says 0: no server
       continue;
@@ -236,10 +245,11 @@ void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std
 
 void validate(RunConfig& c, std::vector<std::string>& problems) {
   const bool remote = c.sumo_port > 0 && !c.gui;
+  if (!c.scenario.empty()) return;  // files come from the scenario, checked when it is loaded
   if (c.net.empty() && !remote) {
     problems.push_back("--net is required (a SUMO .net.xml file)");
   } else if (!c.net.empty()) {
-    checkInputFile("--net", c.net, problems);
+    checkReadableFile("--net", c.net, problems);
   }
   if (!c.net.empty()) {
     const std::string dir = directoryOf(c.net);
@@ -247,8 +257,8 @@ void validate(RunConfig& c, std::vector<std::string>& problems) {
     if (c.additional.empty() && isRegularFile(dir + "/cpm_vtypes.add.xml")) c.additional = {dir + "/cpm_vtypes.add.xml"};
   }
   if (c.routes.empty() && !remote) problems.push_back("--routes is required for this network (SUMO route files)");
-  for (const auto& r : c.routes) checkInputFile("--routes", r, problems);
-  for (const auto& a : c.additional) checkInputFile("--additional", a, problems);
+  for (const auto& r : c.routes) checkReadableFile("--routes", r, problems);
+  for (const auto& a : c.additional) checkReadableFile("--additional", a, problems);
   if (!c.fcd_output.empty()) checkOutputFile("--fcd-output", c.fcd_output, problems);
   if (!c.metrics_output.empty()) checkOutputFile("--metrics-output", c.metrics_output, problems);
   if (!c.sumo_log.empty()) checkOutputFile("--sumo-log", c.sumo_log, problems);
@@ -305,10 +315,20 @@ ParsedCommandLine parseCommandLine(const std::vector<std::string>& args) {
       given.emplace_back(name, value);
   }
   if (parsed.help) return parsed;
-  if (!config_file.empty()) applyConfigFile(config_file, parsed.config, problems);
+  std::vector<std::string> explicit_names;
+  if (!config_file.empty()) applyConfigFile(config_file, parsed.config, problems, explicit_names);
   for (const auto& [name, value] : given) {
+    explicit_names.push_back(name);
     std::string p = findSetting(name)->set(parsed.config, value);
     if (!p.empty()) problems.push_back(p);
+  }
+  // With a scenario, what is not given explicitly comes from it (0 = "the scenario's").
+  auto given_explicitly = [&](const char* n) {
+    return std::find(explicit_names.begin(), explicit_names.end(), n) != explicit_names.end();
+  };
+  if (!parsed.config.scenario.empty()) {
+    if (!given_explicitly("agents")) parsed.config.agents = 0;
+    if (!given_explicitly("steps")) parsed.config.steps = 0;
   }
   validate(parsed.config, problems);
   if (!problems.empty()) throw ConfigError(problems);
@@ -331,6 +351,7 @@ std::string usage() {
 
 nlohmann::json toJson(const RunConfig& c) {
   return nlohmann::json{{"net", c.net},
+                        {"scenario", c.scenario},
                         {"routes", c.routes},
                         {"additional", c.additional},
                         {"agents", c.agents},

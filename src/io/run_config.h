@@ -21,8 +21,9 @@ struct RunConfig {
   std::string net;                      // required
   std::vector<std::string> routes;      // default: cpm_loops.rou.xml beside the net
   std::vector<std::string> additional;  // default: cpm_vtypes.add.xml beside the net, if present
-  int agents = 15;
-  int steps = 1200;
+  std::string scenario;                 // a scenario name (sumo_net/scenarios) or JSON file; empty: generic
+  int agents = 15;                      // with a scenario: 0 until resolved = the scenario's
+  int steps = 1200;                     // with a scenario: 0 until resolved = the scenario's episode length
   std::uint64_t seed = 0;
   std::string controller = "rule";
   int background = 0;
@@ -45,6 +46,8 @@ struct ParsedCommandLine {
 // Throws ConfigError listing every problem (unknown options, bad values, unreadable files, ...).
 ParsedCommandLine parseCommandLine(const std::vector<std::string>& args);
 std::string usage();
+// Appends a problem line unless `path` is an existing, readable, non-empty regular file.
+void checkReadableFile(const std::string& what, const std::string& path, std::vector<std::string>& problems);
 nlohmann::json toJson(const RunConfig& config);
 
 }  // namespace xpmarl

@@ -87,7 +87,6 @@ StepOutcome CoSimulation::step(const std::vector<CavCommand>& commands) {
 
   StepOutcome out;
   out.sumo_collisions = sumo_->collisions();
-  out.sumo_teleports = static_cast<int>(sumo_->teleportedIds().size());
   readBackground();
   keepBackground();
 

@@ -40,7 +40,6 @@ struct BackgroundVehicle {
 struct StepOutcome {
   CollisionReport collisions;               // ours; vehicle indices refer to background()
   std::vector<SumoCollision> sumo_collisions;
-  int sumo_teleports = 0;
 };
 
 class CoSimulation {

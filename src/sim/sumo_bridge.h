@@ -84,7 +84,6 @@ class SumoBridge {
   virtual void placeVehicle(const std::string& id, const std::string& edge_id, int lane_index,
                             const Vec2& front_world, double yaw, double speed) = 0;
   virtual std::vector<SumoCollision> collisions() = 0;      // of the last step
-  virtual std::vector<std::string> teleportedIds() = 0;     // vehicles that began a teleport in the last step
   virtual std::vector<std::string> arrivedIds() = 0;        // in the last step
   virtual int pendingVehicleCount() = 0;                    // loaded, not yet inserted
 

@@ -109,10 +109,6 @@ class XPMARL_BRIDGE_CLASS final : public SumoBridge {
       return out;
     });
   }
-  std::vector<std::string> teleportedIds() override {
-    return guard("Simulation.getStartingTeleportIDList", "",
-                 [&] { return sumo_api::Simulation::getStartingTeleportIDList(); });
-  }
   std::vector<std::string> arrivedIds() override {
     return guard("Simulation.getArrivedIDList", "", [&] { return sumo_api::Simulation::getArrivedIDList(); });
   }

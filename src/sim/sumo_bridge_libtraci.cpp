@@ -2,6 +2,7 @@
 #include <libsumo/libtraci.h>
 
 #include <algorithm>
+#include <csignal>
 
 #include "sim/sumo_bridge_backends.h"
 
@@ -14,6 +15,7 @@ namespace xpmarl {
 void LibtraciBridge::onClosed() {}
 
 std::unique_ptr<SumoBridge> startLibtraci(const std::vector<std::string>& args, int port) {
+  std::signal(SIGPIPE, SIG_IGN);
   try {
     sumo_api::Simulation::start(args, port > 0 ? port : -1);
   } catch (const std::exception& e) {
@@ -25,6 +27,8 @@ std::unique_ptr<SumoBridge> startLibtraci(const std::vector<std::string>& args, 
 }
 
 std::unique_ptr<SumoBridge> connectLibtraci(const std::string& host, int port) {
+  // A server that goes away must surface as an error on the next call, not kill the process with SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
   try {
     sumo_api::Simulation::init(port, 3, host);
   } catch (const std::exception& e) {

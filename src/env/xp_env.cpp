@@ -1,0 +1,191 @@
+#include "env/xp_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/error.h"
+
+namespace xpmarl {
+namespace {
+constexpr int kTriesPerAgent = 2000;
+constexpr int kPlacementAttempts = 50;
+}  // namespace
+
+XpEnv::XpEnv(const EnvDef& def) : def_(def) {
+  CoSimulationDef cosim = def_.cosim;
+  cosim.sumo.net_file = def_.scenario.net;
+  cosim.sumo.route_files = def_.scenario.routes;
+  cosim.sumo.additional_files = def_.scenario.additional;
+  cosim.cav_type = def_.scenario.vehicle_type;
+  sim_ = std::make_unique<CoSimulation>(cosim);
+  if (sim_->paths().empty()) throw Error("scenario '" + def_.scenario.name + "': the route files hold no routes");
+  std::size_t max_points = 0;
+  for (std::size_t p = 0; p < sim_->paths().size(); ++p) {
+    candidate_paths_.push_back(static_cast<int>(p));
+    max_points = std::max(max_points, sim_->paths()[p].center_world.size());
+  }
+  tracker_capacity_ = static_cast<int>(max_points) + PathTracker::kBufferSlack;  // SPEC §1.8
+}
+
+std::vector<Vec2> XpEnv::occupiedExcept(int agent) const {
+  std::vector<Vec2> out;
+  for (int i = 0; i < sim_->agentCount(); ++i)
+    if (i != agent) out.push_back(sim_->agentState(i).pose.position_world);
+  for (const BackgroundVehicle& b : sim_->background()) out.push_back(b.box.center_world);
+  return out;
+}
+
+void XpEnv::spawn(int agent, const std::vector<Vec2>& occupied) {
+  Spawn s = spawner_->draw(sim_->paths(), candidate_paths_, occupied);
+  sim_->spawnAgent(agent, s.path, s.state);
+  PathTracker tracker(sim_->paths()[s.path], tracker_capacity_);
+  const PathClosest c = tracker.closest(s.state.pose.position_world);
+  const BoundaryDistances bounds = tracker.boundaryDistances(sim_->agentBox(agent));
+  AgentBook book{tracker, tracker.shortTermPoints(c.index), 0.0, 0.0, {}};
+  if (agent < static_cast<int>(agents_.size()))
+    agents_[agent] = std::move(book);
+  else
+    agents_.push_back(std::move(book));
+  updateFeatures(agent, c, bounds);
+}
+
+void XpEnv::updateFeatures(int agent, const PathClosest& closest, const BoundaryDistances& bounds) {
+  AgentBook& book = agents_[agent];
+  book.short_term_world = book.tracker.shortTermPoints(closest.index);
+  book.features = EgoFeatures{book.short_term_world, closest.distance, bounds.left, bounds.right};
+}
+
+const EnvStep& XpEnv::reset(std::uint64_t seed) {
+  SpawnRule rule;
+  rule.range = def_.scenario.spawn;
+  rule.max_speed = def_.cosim.dynamics.vehicle.max_speed;
+  rule.max_tries = kTriesPerAgent;
+  spawner_ = std::make_unique<Spawner>(rule, seed);
+  // Full reset (SPEC §3.1 step 4): agents placed in index order, each clear of the ones before it (and of
+  // background vehicles). Where the first agents leave no room for a later one, the reference would retry
+  // forever; here the whole placement starts over, a bounded number of times.
+  for (int attempt = 0;; ++attempt) {
+    std::vector<Vec2> occupied;
+    for (const BackgroundVehicle& b : sim_->background()) occupied.push_back(b.box.center_world);
+    try {
+      for (int i = 0; i < agentCount(); ++i) {
+        spawn(i, occupied);
+        occupied.push_back(sim_->agentState(i).pose.position_world);
+      }
+      break;
+    } catch (const Error& e) {
+      if (attempt + 1 >= kPlacementAttempts)
+        throw Error("scenario '" + def_.scenario.name + "': cannot place " + std::to_string(agentCount()) +
+                    " agents with the minimum spacing after " + std::to_string(kPlacementAttempts) +
+                    " attempts (too many agents for this map)");
+    }
+  }
+  started_ = true;
+  last_ = EnvStep{};
+  const int n = agentCount();
+  last_.rewards.assign(n, 0.0);
+  last_.reward_terms.assign(n, RewardTerms{});
+  last_.respawned.assign(n, false);
+  last_.collisions.agent_agent.assign(n, false);
+  last_.collisions.agent_lane.assign(n, false);
+  last_.collisions.agent_vehicle.assign(n, false);
+  observeAll(last_);
+  return last_;
+}
+
+std::vector<VehicleView> XpEnv::worldVehicles() const {
+  std::vector<VehicleView> all;
+  all.reserve(sim_->agentCount() + sim_->background().size());
+  for (int i = 0; i < sim_->agentCount(); ++i) all.push_back({sim_->agentBox(i), sim_->agentState(i).velocity_world});
+  for (const BackgroundVehicle& b : sim_->background()) all.push_back({b.box, b.velocity_world});
+  return all;
+}
+
+void XpEnv::observeAll(EnvStep& out) {
+  const int n = agentCount();
+  const std::vector<VehicleView> all = worldVehicles();
+  out.observations.resize(n, kObservationSize);
+  out.neighbours.assign(n, {kNoNeighbour, kNoNeighbour});
+  for (int i = 0; i < n; ++i) {
+    out.neighbours[i] = nearestNeighbours(i, all);
+    buildObservation(i, all, agents_[i].features, out.neighbours[i], def_.observation,
+                     out.observations.row(i).data());
+  }
+}
+
+const EnvStep& XpEnv::step(const std::vector<CavCommand>& actions) {
+  if (!started_) throw Error("XpEnv::step before reset");
+  const int n = agentCount();
+  if (static_cast<int>(actions.size()) != n)
+    throw Error("got " + std::to_string(actions.size()) + " actions for " + std::to_string(n) + " agents");
+  std::vector<Vec2> position_prev(n);
+  for (int i = 0; i < n; ++i) position_prev[i] = sim_->agentState(i).pose.position_world;
+
+  StepOutcome outcome = sim_->step(actions);
+  EnvStep out;
+  out.step = last_.step + 1;
+  out.collisions = outcome.collisions;
+  out.sumo_collisions = std::move(outcome.sumo_collisions);
+  out.rewards.resize(n);
+  out.reward_terms.resize(n);
+  out.speeds.resize(n);
+  out.centerline_distances.resize(n);
+  out.respawned.assign(n, false);
+
+  const std::vector<VehicleView> all = worldVehicles();
+  for (int i = 0; i < n; ++i) {
+    AgentBook& book = agents_[i];
+    const CavState& s = sim_->agentState(i);
+    const OrientedBox box = sim_->agentBox(i);
+    const PathClosest closest = book.tracker.closest(s.pose.position_world);
+    RewardInput in;
+    in.position_prev_world = position_prev[i];
+    in.position_world = s.pose.position_world;
+    in.velocity_world = s.velocity_world;
+    in.short_term_prev_world = book.short_term_world;
+    const BoundaryDistances bounds = book.tracker.boundaryDistances(box);
+    in.boundary_distance_min = bounds.min;
+    for (std::size_t j = 0; j < all.size(); ++j)
+      if (static_cast<int>(j) != i) in.distances_to_other_agents.push_back((all[j].box.center_world - box.center_world).norm());
+    in.center_distance = closest.distance;
+    in.steering_latest = book.steering_latest;
+    in.steering_second_latest = book.steering_second_latest;
+    in.collision_agent = out.collisions.agent_agent[i] || out.collisions.agent_vehicle[i];
+    in.collision_lane = out.collisions.agent_lane[i];
+    in.reached_exit = book.tracker.touchesExit(box);
+    out.reward_terms[i] = computeReward(in, def_.reward);
+    out.rewards[i] = out.reward_terms[i].total;
+    out.speeds[i] = s.speed();
+    out.centerline_distances[i] = closest.distance;
+    updateFeatures(i, closest, bounds);
+    // The observation step logs this step's action: the next reward sees it as "latest".
+    const double max_steer = def_.cosim.dynamics.vehicle.max_steering;
+    book.steering_second_latest = book.steering_latest;
+    book.steering_latest = std::clamp(actions[i].steering, -max_steer, max_steer);
+  }
+
+  const bool any_collision = out.collisions.anyAgentAgent() || out.collisions.anyAgentLane() ||
+                             out.collisions.anyAgentVehicle();
+  out.truncated = out.step >= def_.scenario.episode_steps - 1;
+  out.done = out.truncated || (def_.scenario.rules == EpisodeRules::Training && any_collision);
+
+  // Re-spawns (SPEC §3.2): testing re-spawns every agent in a collision or at its entry/exit; training
+  // re-spawns agents at their entry/exit while the episode goes on.
+  if (!out.done || def_.scenario.rules == EpisodeRules::Testing) {
+    for (int i = 0; i < n; ++i) {
+      const OrientedBox box = sim_->agentBox(i);
+      const bool collided = out.collisions.agent_agent[i] || out.collisions.agent_lane[i] ||
+                            out.collisions.agent_vehicle[i];
+      const bool boundary = agents_[i].tracker.touchesEntry(box) || agents_[i].tracker.touchesExit(box);
+      if (boundary || (def_.scenario.rules == EpisodeRules::Testing && collided)) {
+        spawn(i, occupiedExcept(i));
+        out.respawned[i] = true;
+      }
+    }
+  }
+  observeAll(out);
+  last_ = std::move(out);
+  return last_;
+}
+
+}  // namespace xpmarl

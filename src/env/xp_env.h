@@ -1,0 +1,87 @@
+#pragma once
+// The multi-agent environment (SPEC §3-§6) on one co-simulation: reset(seed) and step(joint action), with
+// per-agent observations (32 values, SPEC §4.4), rewards (SPEC §5), done flags, collision flags and
+// re-spawns under the scenario's episode rules. One environment owns one SUMO (one per process).
+// Order inside step (SPEC §9.4): dynamics + placement + SUMO step, collisions, per-agent reward from the
+// short-term points of the previous step, new short-term points, observations (logging the actions), done,
+// then re-spawns. Differences from the reference (docs/SPEC-DIFFERENCES.md): a re-spawned agent's returned
+// observation is the one after its re-spawn (the reference returns the stale pre-reset one); SUMO-driven
+// background vehicles count as vehicles for neighbours, near-vehicle penalties and collisions.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "env/observation.h"
+#include "env/path_tracker.h"
+#include "env/reward.h"
+#include "env/scenario.h"
+#include "env/spawner.h"
+#include "sim/co_simulation.h"
+
+namespace xpmarl {
+
+using ObservationMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct EnvDef {
+  Scenario scenario;
+  CoSimulationDef cosim;  // SUMO connection, dynamics, background traffic; files come from the scenario
+  RewardDef reward;
+  ObservationDef observation;
+};
+
+struct EnvStep {
+  int step = 0;                              // steps since the last full reset
+  ObservationMatrix observations;            // agents x 32, after this step (and after re-spawns)
+  std::vector<std::array<int, 2>> neighbours;  // per agent: indices into the world's vehicles (agents first,
+                                               // then background), kNoNeighbour if none
+  std::vector<double> rewards;
+  std::vector<RewardTerms> reward_terms;
+  CollisionReport collisions;                // of this step, before re-spawns
+  std::vector<SumoCollision> sumo_collisions;
+  std::vector<bool> respawned;               // agents re-spawned at the end of this step
+  std::vector<double> speeds;                // |v| per agent after the step (before re-spawns)
+  std::vector<double> centerline_distances;  // per agent after the step (before re-spawns)
+  bool done = false;                         // the episode is over: call reset
+  bool truncated = false;                    // done because the step limit was reached
+};
+
+class XpEnv {
+ public:
+  explicit XpEnv(const EnvDef& def);
+  const EnvStep& reset(std::uint64_t seed);
+  // One command per agent: [speed m/s, steering rad]. Throws Error for a wrong count or a NaN/Inf command.
+  const EnvStep& step(const std::vector<CavCommand>& actions);
+
+  const EnvStep& last() const { return last_; }
+  int agentCount() const { return def_.scenario.agents; }
+  const Scenario& scenario() const { return def_.scenario; }
+  const CoSimulation& sim() const { return *sim_; }
+  CoSimulation& sim() { return *sim_; }
+  const PathTracker& tracker(int agent) const { return agents_.at(agent).tracker; }
+
+ private:
+  struct AgentBook {
+    PathTracker tracker;
+    std::array<Vec2, 3> short_term_world;
+    double steering_latest = 0, steering_second_latest = 0;  // logged actions (SPEC §5 one-step lag)
+    EgoFeatures features;  // after the last step or spawn
+  };
+  void updateFeatures(int agent, const PathClosest& closest, const BoundaryDistances& bounds);
+  void spawn(int agent, const std::vector<Vec2>& occupied);
+  std::vector<VehicleView> worldVehicles() const;
+  void observeAll(EnvStep& out);
+  std::vector<Vec2> occupiedExcept(int agent) const;
+
+  EnvDef def_;
+  std::unique_ptr<CoSimulation> sim_;
+  std::vector<int> candidate_paths_;
+  int tracker_capacity_ = 0;
+  std::unique_ptr<Spawner> spawner_;
+  std::vector<AgentBook> agents_;
+  EnvStep last_;
+  bool started_ = false;
+};
+
+}  // namespace xpmarl
