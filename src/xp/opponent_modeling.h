@@ -1,0 +1,21 @@
+#pragma once
+// M3 "perfect opponent modelling" (SPEC §7.5): every agent predicts its 2 observed neighbours' actions by
+// running the true shared policy on their true observations.
+//  pass 1: the policy on all agents with zero slots -> tentative actions;
+//  pass 2: each agent's slots hold its neighbours' tentative actions (background / -1 -> zeros);
+//  the executed actions are pass 2's. policy_passes = 2 (0 for no agents), max_batch = n.
+// Whatever base holds in the 4 slots is ignored. Throws Error on inconsistent inputs (see action_propagator.h).
+// Note for stochastic policies: under the DecisionPolicy contract both passes of one step share the agent's
+// pre-drawn noise, whereas the reference samples twice; at evaluation (mode) this makes no difference.
+#include <vector>
+
+#include "xp/action_propagator.h"
+#include "xp/decision_policy.h"
+#include "xp/neighbour_graph.h"
+
+namespace xpmarl {
+
+PropagationResult actWithOpponentModeling(const ObservationBatch& base,
+                                          const std::vector<ObservedNeighbours>& neighbours, DecisionPolicy& policy);
+
+}  // namespace xpmarl
