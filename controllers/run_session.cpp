@@ -18,7 +18,6 @@ CoSimulationDef coSimulationDef(const RunConfig& c) {
   def.dynamics.vmas_drag = c.vmas_drag;
   def.background_vehicles = c.background;
   def.seed = c.seed * 2 + 1;  // background traffic: its own stream, apart from spawning
-  def.route_horizon = c.steps * def.dynamics.dt;
   return def;
 }
 

@@ -6,3 +6,7 @@ target_compile_definitions(xpmarl-bench-cosim PRIVATE XPMARL_DEFAULT_NET_DIR="${
 add_executable(xpmarl-bench-xp bench_xp_decision.cpp)
 target_link_libraries(xpmarl-bench-xp PRIVATE xpmarl)
 set_target_properties(xpmarl-bench-xp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(xpmarl-bench-env bench_env.cpp)
+target_link_libraries(xpmarl-bench-env PRIVATE xpmarl)
+target_compile_definitions(xpmarl-bench-env PRIVATE XPMARL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sumo_net/scenarios")
+set_target_properties(xpmarl-bench-env PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <random>
 
 #include "env/xp_env.h"
 #include "io/run_config.h"
@@ -155,6 +156,47 @@ TEST(Scenario, BadScenarioFilesNameTheFieldAndFile) {
     for (const auto& p : e.problems) EXPECT_NE(p.find("bad-scenario.json"), std::string::npos) << p;
   }
   EXPECT_THROW(loadScenario("no_such_scenario", kScenarios), ConfigError);
+}
+
+}  // namespace
+}  // namespace xpmarl
+
+namespace xpmarl {
+namespace {
+
+// Regression: SUMO 1.15 segfaulted (MSLane::succLinkSec in planMove) within a few thousand steps of random
+// actions while CAV routes repeated edges (several laps of a loop in one route).
+TEST(XpEnv, RandomActionsWithManyRespawnsKeepSumoAlive) {
+  XpEnv env(envDef("cpm_full"));
+  env.reset(1000);
+  std::mt19937_64 rng(1000);
+  std::uniform_real_distribution<double> speed(-1.0, 1.0), steer(-0.6109, 0.6109);
+  std::vector<CavCommand> a(env.agentCount());
+  int respawns = 0;
+  for (int t = 0; t < 15000; ++t) {
+    for (auto& x : a) x = {speed(rng), steer(rng)};
+    for (bool r : env.step(a).respawned) respawns += r;
+  }
+  EXPECT_GT(respawns, 1000);
+}
+
+TEST(XpEnv, CavsDriveManyLapsOnRoutesWithoutRepeatedEdges) {
+  EnvDef def = envDef("cpm_full");
+  def.scenario.agents = 1;
+  XpEnv env(def);
+  env.reset(2);
+  const ReferencePath& path = env.sim().paths()[env.sim().agentPath(0)];
+  double travelled = 0;
+  for (int t = 0; t < 2000; ++t) {
+    // Follow the first short-term point (ego frame) at a moderate speed.
+    const double x = env.last().observations(0, 1), y = env.last().observations(0, 2);
+    const EnvStep& s = env.step({{0.6, std::clamp(std::atan2(y, x), -0.6, 0.6)}});
+    ASSERT_FALSE(s.respawned[0]) << "left the path at step " << t;
+    travelled += s.speeds[0] * 0.05;
+  }
+  EXPECT_GT(travelled, 2.0 * path.center_world.length());  // more than two laps
+  const auto ids = env.sim().sumo().vehicleIds();
+  EXPECT_NE(std::find(ids.begin(), ids.end(), env.sim().agentSumoId(0)), ids.end()) << "SUMO let the CAV arrive";
 }
 
 }  // namespace

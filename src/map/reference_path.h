@@ -13,6 +13,7 @@ namespace xpmarl {
 
 struct PathLaneSpan {
   int lane = -1;        // index into RoadMap::lanes()
+  int edge = -1;        // index into ReferencePath::edges of the lane's edge (internal lanes: the edge before)
   double s_begin = 0;   // arc length range on center_world
   double s_end = 0;
 };

@@ -202,12 +202,17 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
     throw Error("route '" + name + "': edge '" + route_edges.back() + "' has no link to edge '" +
                 route_edges.front() + "'");
 
-  std::vector<int> sequence;  // every lane in driving order, internal ones included
+  std::vector<int> sequence;      // every lane in driving order, internal ones included
+  std::vector<int> sequence_edge;  // the route edge each belongs to (internal lanes: the edge before them)
   for (std::size_t k = 0; k < chosen.size(); ++k) {
     sequence.push_back(chosen[k]);
+    sequence_edge.push_back(static_cast<int>(k));
     const LaneLink* next = k + 1 < chosen.size() ? links[k] : closing;
     if (next && !next->via_lane.empty())
-      for (int l : internalChain(next->via_lane)) sequence.push_back(l);
+      for (int l : internalChain(next->via_lane)) {
+        sequence.push_back(l);
+        sequence_edge.push_back(static_cast<int>(k));
+      }
   }
   // Centre line and spans together: a span runs from where its lane's first point lands on the joined
   // centre line to its lane's last point, so straight jumps between lanes that do not touch count too.
@@ -218,8 +223,9 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
       if (center.empty() || (p - center.back()).norm() > kDedupTolerance) center.push_back(p);
   };
   std::vector<std::pair<std::size_t, std::size_t>> span_points;  // first/last point index per lane
-  std::vector<int> span_lanes;
-  for (int l : sequence) {
+  std::vector<int> span_lanes, span_edges;
+  for (std::size_t q = 0; q < sequence.size(); ++q) {
+    const int l = sequence[q];
     // A junction lane of (almost) no length, as at the joints of consecutive lanes, adds nothing to the
     // centre line, and its bounds would be a single point cutting across the corridor.
     if (lanes_[l].center_world.length() < kMinLaneLength) continue;
@@ -227,6 +233,7 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
     append(lanes_[l].center_world.points());
     span_points.push_back({first, center.size() - 1});
     span_lanes.push_back(l);
+    span_edges.push_back(sequence_edge[q]);
     lefts.push_back(left_bounds_[l]);
     rights.push_back(right_bounds_[l]);
   }
@@ -241,7 +248,7 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
   path.corridor.left_world = Polyline::concatenate(lefts, kDedupTolerance);
   path.corridor.right_world = Polyline::concatenate(rights, kDedupTolerance);
   for (std::size_t k = 0; k < span_lanes.size(); ++k)
-    path.spans.push_back({span_lanes[k], joined.arcLengthAtVertex(span_points[k].first),
+    path.spans.push_back({span_lanes[k], span_edges[k], joined.arcLengthAtVertex(span_points[k].first),
                           joined.arcLengthAtVertex(span_points[k].second)});
   if (path.is_loop && raw_points > 1) path.spans.back().s_end = joined.length();
   path.center_world = subdivided(joined, kMaxPointSpacing);

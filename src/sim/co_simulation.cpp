@@ -35,6 +35,12 @@ OrientedBox CoSimulation::agentBox(int agent) const {
   return OrientedBox{s.pose.position_world, s.pose.yaw, v.length, v.width};
 }
 
+std::vector<std::string> CoSimulation::routeFrom(const ReferencePath& path, int first_edge) const {
+  std::vector<std::string> edges(path.edges.begin() + first_edge, path.edges.end());
+  if (path.is_loop) edges.insert(edges.end(), path.edges.begin(), path.edges.begin() + first_edge);
+  return edges;
+}
+
 void CoSimulation::spawnAgent(int agent, int path, const CavState& state) {
   if (agent < 0 || agent > agentCount()) throw Error("agent index " + std::to_string(agent) + " out of range");
   if (path < 0 || path >= static_cast<int>(paths_.size())) throw Error("path index out of range");
@@ -45,23 +51,30 @@ void CoSimulation::spawnAgent(int agent, int path, const CavState& state) {
   a.path = path;
   a.state = state;
   const ReferencePath& p = paths_[path];
-  std::string route = "route_" + a.sumo_id;
-  std::vector<std::string> edges;
-  const double max_distance = def_.route_horizon * dynamics_.def().vehicle.max_speed;
-  const int laps = p.is_loop ? 2 + static_cast<int>(max_distance / std::max(p.center_world.length(), 0.1)) : 1;
-  for (int lap = 0; lap < laps; ++lap)
-    edges.insert(edges.end(), p.edges.begin(), p.edges.end());
-  sumo_->addRoute(route, edges);
+  const Polyline& line = p.center_world;
+  a.route_first = p.spanAt(line.arcLength(line.closest(state.pose.position_world))).edge;
+  const std::string route = "route_" + a.sumo_id;
+  sumo_->addRoute(route, routeFrom(p, a.route_first));
   sumo_->addVehicle(a.sumo_id, route, def_.cav_type, "0", 0.0);
   sumo_->detachFromSumoControl(a.sumo_id);
   place(a);
 }
 
-void CoSimulation::place(const Agent& a) {
+void CoSimulation::place(Agent& a) {
   const ReferencePath& path = paths_[a.path];
   const Vec2& centre = a.state.pose.position_world;
-  const ClosestPoint c = path.center_world.closest(centre);
-  const MapLane& lane = map_.lanes()[path.spanAt(path.center_world.arcLength(c)).lane];
+  const PathLaneSpan& span = path.spanAt(path.center_world.arcLength(path.center_world.closest(centre)));
+  const MapLane& lane = map_.lanes()[span.lane];
+  if (path.is_loop && a.placed_on_last_edge) {
+    // Last step put the CAV on its lap's last edge; once SUMO has it there, the next lap starts there.
+    const int last = (a.route_first + static_cast<int>(path.edges.size()) - 1) % static_cast<int>(path.edges.size());
+    if (sumo_->vehicle(a.sumo_id).lane_id.rfind(path.edges[last] + "_", 0) == 0) {
+      a.route_first = last;
+      sumo_->setRoute(a.sumo_id, routeFrom(path, a.route_first));
+    }
+  }
+  const int n = static_cast<int>(path.edges.size());
+  a.placed_on_last_edge = !lane.internal && (span.edge - a.route_first + n) % n == n - 1;
   const VehicleParams& v = dynamics_.def().vehicle;
   const double yaw = a.state.pose.yaw;
   const Vec2 front = centre + 0.5 * v.length * Vec2(std::cos(yaw), std::sin(yaw));
@@ -81,7 +94,7 @@ StepOutcome CoSimulation::step(const std::vector<CavCommand>& commands) {
       throw Error("agent " + std::to_string(i) + ": " + e.what());
     }
   }
-  for (const Agent& a : agents_) place(a);
+  for (Agent& a : agents_) place(a);
   sumo_->step();
   ++steps_;
 

@@ -4,6 +4,9 @@
 // path's lane (so SUMO-driven vehicles see it and react), SUMO advances one step, and collisions are
 // detected geometrically (ours) next to SUMO's own list.
 // Agents are numbered 0..n-1. Re-spawning an agent gives it a new SUMO vehicle ("cav<i>.<generation>").
+// A CAV's SUMO route never repeats an edge: Debian's SUMO 1.15 crashes (segfault in planMove) when
+// vehicles placed by moveToXY run on routes with repeated edges. On a loop the route is one lap from the
+// CAV's edge, re-started from its current edge whenever it reaches the lap's last edge.
 #include <memory>
 #include <random>
 #include <string>
@@ -21,7 +24,6 @@ struct CoSimulationDef {
   SumoConnectionDef sumo;
   CavDynamicsDef dynamics;
   std::string cav_type = "cpm_lab";         // SUMO vType of CAVs and background vehicles
-  double route_horizon = 60;                // s: a CAV's SUMO route on a loop holds enough laps for this long
   int background_vehicles = 0;              // SUMO-driven vehicles kept on the net
   std::uint64_t seed = 0;                   // background route choice
 };
@@ -74,9 +76,12 @@ class CoSimulation {
     std::string sumo_id;
     int path = -1;
     int generation = 0;
+    int route_first = 0;  // index into the path's edges where the CAV's SUMO route starts
+    bool placed_on_last_edge = false;
     CavState state;
   };
-  void place(const Agent& agent);
+  void place(Agent& agent);
+  std::vector<std::string> routeFrom(const ReferencePath& path, int first_edge) const;
   void keepBackground();
   void readBackground();
 

@@ -76,6 +76,8 @@ class SumoBridge {
   virtual void addVehicle(const std::string& id, const std::string& route_id, const std::string& type_id,
                           const std::string& depart_pos, double depart_speed) = 0;
   virtual void addRoute(const std::string& route_id, const std::vector<std::string>& edges) = 0;
+  // Replaces a vehicle's route; the first edge must be the one it is on.
+  virtual void setRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
   virtual void removeVehicle(const std::string& id) = 0;
   // Takes the vehicle out of SUMO's car-following and lane changing for good: it moves only when placed.
   virtual void detachFromSumoControl(const std::string& id) = 0;

@@ -83,6 +83,9 @@ class XPMARL_BRIDGE_CLASS final : public SumoBridge {
   void addRoute(const std::string& route_id, const std::vector<std::string>& edges) override {
     guard("Route.add", route_id, [&] { sumo_api::Route::add(route_id, edges); });
   }
+  void setRoute(const std::string& id, const std::vector<std::string>& edges) override {
+    guard("Vehicle.setRoute", id, [&] { sumo_api::Vehicle::setRoute(id, edges); });
+  }
   void removeVehicle(const std::string& id) override {
     guard("Vehicle.remove", id, [&] { sumo_api::Vehicle::remove(id); });
   }
