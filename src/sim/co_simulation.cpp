@@ -46,18 +46,24 @@ void CoSimulation::spawnAgent(int agent, int path, const CavState& state) {
   if (path < 0 || path >= static_cast<int>(paths_.size())) throw Error("path index out of range");
   if (agent == agentCount()) agents_.emplace_back();
   Agent& a = agents_[agent];
-  if (!a.sumo_id.empty()) sumo_->removeVehicle(a.sumo_id);
-  a.sumo_id = "cav" + std::to_string(agent) + "." + std::to_string(a.generation++);
   a.path = path;
   a.state = state;
   const ReferencePath& p = paths_[path];
   const Polyline& line = p.center_world;
-  a.route_first = p.spanAt(line.arcLength(line.closest(state.pose.position_world))).edge;
+  insertVehicle(agent, p.spanAt(line.arcLength(line.closest(state.pose.position_world))).edge);
+  place(a);
+}
+
+void CoSimulation::insertVehicle(int agent, int first_edge) {
+  Agent& a = agents_[agent];
+  if (!a.sumo_id.empty()) sumo_->removeVehicle(a.sumo_id);
+  a.sumo_id = "cav" + std::to_string(agent) + "." + std::to_string(a.generation++);
+  a.route_first = first_edge;
+  a.placed_on_last_edge = false;
   const std::string route = "route_" + a.sumo_id;
-  sumo_->addRoute(route, routeFrom(p, a.route_first));
+  sumo_->addRoute(route, routeFrom(paths_[a.path], a.route_first));
   sumo_->addVehicle(a.sumo_id, route, def_.cav_type, "0", 0.0);
   sumo_->detachFromSumoControl(a.sumo_id);
-  place(a);
 }
 
 void CoSimulation::place(Agent& a) {
@@ -65,15 +71,14 @@ void CoSimulation::place(Agent& a) {
   const Vec2& centre = a.state.pose.position_world;
   const PathLaneSpan& span = path.spanAt(path.center_world.arcLength(path.center_world.closest(centre)));
   const MapLane& lane = map_.lanes()[span.lane];
-  if (path.is_loop && a.placed_on_last_edge) {
-    // Last step put the CAV on its lap's last edge; once SUMO has it there, the next lap starts there.
-    const int last = (a.route_first + static_cast<int>(path.edges.size()) - 1) % static_cast<int>(path.edges.size());
-    if (sumo_->vehicle(a.sumo_id).lane_id.rfind(path.edges[last] + "_", 0) == 0) {
-      a.route_first = last;
-      sumo_->setRoute(a.sumo_id, routeFrom(path, a.route_first));
-    }
-  }
   const int n = static_cast<int>(path.edges.size());
+  if (path.is_loop && a.placed_on_last_edge) {
+    // Last step put the CAV on its lap's last edge. SUMO's setRoute keeps the edges already driven (the
+    // route would grow by a lap each time and repeat edges), so the next lap is a fresh SUMO vehicle.
+    const int last = (a.route_first + n - 1) % n;
+    if (sumo_->vehicle(a.sumo_id).lane_id.rfind(path.edges[last] + "_", 0) == 0)
+      insertVehicle(static_cast<int>(&a - agents_.data()), last);
+  }
   a.placed_on_last_edge = !lane.internal && (span.edge - a.route_first + n) % n == n - 1;
   const VehicleParams& v = dynamics_.def().vehicle;
   const double yaw = a.state.pose.yaw;

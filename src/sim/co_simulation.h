@@ -5,8 +5,10 @@
 // detected geometrically (ours) next to SUMO's own list.
 // Agents are numbered 0..n-1. Re-spawning an agent gives it a new SUMO vehicle ("cav<i>.<generation>").
 // A CAV's SUMO route never repeats an edge: Debian's SUMO 1.15 crashes (segfault in planMove) when
-// vehicles placed by moveToXY run on routes with repeated edges. On a loop the route is one lap from the
-// CAV's edge, re-started from its current edge whenever it reaches the lap's last edge.
+// vehicles placed by moveToXY run on routes with repeated edges, and moveToXY slows down with the route
+// length. On a loop the route is one lap from the CAV's edge; when the CAV reaches the lap's last edge it
+// continues as a fresh SUMO vehicle (next generation) whose lap starts there. So a CAV's SUMO id changes
+// on every re-spawn and every lap; "cav<i>." always names agent i.
 #include <memory>
 #include <random>
 #include <string>
@@ -63,7 +65,7 @@ class CoSimulation {
   int agentCount() const { return static_cast<int>(agents_.size()); }
   const CavState& agentState(int agent) const { return agents_.at(agent).state; }
   int agentPath(int agent) const { return agents_.at(agent).path; }
-  const std::string& agentSumoId(int agent) const { return agents_.at(agent).sumo_id; }
+  const std::string& agentSumoId(int agent) const { return agents_.at(agent).sumo_id; }  // current generation
   OrientedBox agentBox(int agent) const;
   const std::vector<BackgroundVehicle>& background() const { return background_; }
 
@@ -81,6 +83,7 @@ class CoSimulation {
     CavState state;
   };
   void place(Agent& agent);
+  void insertVehicle(int agent, int first_edge);
   std::vector<std::string> routeFrom(const ReferencePath& path, int first_edge) const;
   void keepBackground();
   void readBackground();
