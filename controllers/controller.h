@@ -15,6 +15,10 @@ class Controller {
   virtual std::string name() const = 0;
   virtual bool isLearned() const = 0;
   virtual std::vector<CavCommand> act(const XpEnv& env) = 0;
+  // What the decision policy saw in the last act() (32 values, or 36 with the action slots) and the
+  // priority rank used (rank[0] acted first; empty without priorities). For --obs-output.
+  virtual const ObservationMatrix& lastDecisionObservations() const = 0;
+  virtual const std::vector<int>& lastRank() const = 0;
 };
 
 }  // namespace xpmarl

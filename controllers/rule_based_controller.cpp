@@ -13,7 +13,10 @@ struct Obstacle {
 
 }  // namespace
 
-std::vector<CavCommand> RuleBasedController::act(const XpEnv& env) { return act(env.sim()); }
+std::vector<CavCommand> RuleBasedController::act(const XpEnv& env) {
+  last_observations_ = env.last().observations;  // not used by the rules; logged for --obs-output
+  return act(env.sim());
+}
 
 std::vector<CavCommand> RuleBasedController::act(const CoSimulation& world) {
   const int n = world.agentCount();

@@ -22,9 +22,13 @@ class RuleBasedController final : public Controller {
   bool isLearned() const override { return false; }
   std::vector<CavCommand> act(const XpEnv& env) override;
   std::vector<CavCommand> act(const CoSimulation& world);
+  const ObservationMatrix& lastDecisionObservations() const override { return last_observations_; }
+  const std::vector<int>& lastRank() const override { return no_rank_; }
 
  private:
   RuleBasedControllerDef def_;
+  ObservationMatrix last_observations_;
+  std::vector<int> no_rank_;
 };
 
 }  // namespace xpmarl

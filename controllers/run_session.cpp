@@ -1,5 +1,7 @@
 #include "run_session.h"
 
+#include <fstream>
+
 #include "io/progress.h"
 
 namespace xpmarl {
@@ -24,6 +26,22 @@ CoSimulationDef coSimulationDef(const RunConfig& c) {
 std::string scenarioDirectory() {
   // The shipped scenarios sit in sumo_net/scenarios of the source tree the program was built from.
   return XPMARL_SCENARIO_DIR;
+}
+
+// One JSON line per agent: the observation its decision policy saw at step t, and its priority position
+// (0 = acted first; null without priorities).
+void writeObservations(std::ostream& out, int t, const Controller& controller) {
+  const ObservationMatrix& obs = controller.lastDecisionObservations();
+  const std::vector<int>& rank = controller.lastRank();
+  std::vector<int> position(obs.rows(), -1);
+  for (std::size_t k = 0; k < rank.size(); ++k) position[rank[k]] = static_cast<int>(k);
+  for (int i = 0; i < obs.rows(); ++i) {
+    nlohmann::json line{{"step", t}, {"agent", i}, {"rank", nullptr}};
+    if (position[i] >= 0) line["rank"] = position[i];
+    line["observation"] = std::vector<double>(obs.row(i).data(), obs.row(i).data() + obs.cols());
+    out << line.dump() << "\n";
+  }
+  if (!out) throw Error("--obs-output: write failed");
 }
 
 }  // namespace
@@ -71,8 +89,15 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
   env.reset(config.seed);
   RunMetrics metrics;
   ProgressLine line(config.progress ? progress : nullptr, config.steps, "steps");
+  std::ofstream obs_out;
+  if (!config.obs_output.empty()) {
+    obs_out.open(config.obs_output, std::ios::trunc);
+    if (!obs_out) throw Error("--obs-output '" + config.obs_output + "': cannot write");
+  }
   for (int t = 0; t < config.steps; ++t) {
-    const EnvStep& st = env.step(controller.act(env));
+    const std::vector<CavCommand> actions = controller.act(env);
+    if (obs_out.is_open()) writeObservations(obs_out, t, controller);
+    const EnvStep& st = env.step(actions);
     metrics.record(st.collisions, st.speeds, st.centerline_distances);
     result.sumo_collisions += static_cast<std::int64_t>(st.sumo_collisions.size());
     for (bool r : st.respawned) result.respawns += r;

@@ -6,6 +6,7 @@
 
 #include "io/atomic_file.h"
 #include "io/run_config.h"
+#include "learned_controllers.h"
 #include "rule_based_controller.h"
 #include "run_session.h"
 
@@ -13,7 +14,13 @@ namespace {
 
 std::unique_ptr<xpmarl::Controller> makeController(const xpmarl::RunConfig& config) {
   if (config.controller == "rule") return std::make_unique<xpmarl::RuleBasedController>();
-  throw xpmarl::ConfigError({"--controller '" + config.controller + "': unknown controller"});
+  xpmarl::LearnedControllerDef def;
+  def.variant = xpmarl::parseModelVariant(config.controller);
+  def.policy = config.policy;
+  def.seed = config.seed;
+  def.level_batched = !config.sequential;
+  def.noise_reference_layout = config.noise_reference_layout;
+  return std::make_unique<xpmarl::LearnedController>(def);
 }
 
 void printSummary(const xpmarl::RunResult& r) {
@@ -45,6 +52,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const xpmarl::RunConfig& config = parsed.config;
+    xpmarl::useTorchThreads(1);  // one CAV step is a few tiny passes: threads would only add overhead
     auto controller = makeController(config);
     progress_open = config.progress;
     xpmarl::RunResult result = xpmarl::runSession(config, *controller, &std::cerr);

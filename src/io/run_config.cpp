@@ -89,7 +89,7 @@ std::vector<std::string> splitList(const std::string& text) {
 }
 
 const std::vector<std::string>& knownControllers() {
-  static const std::vector<std::string> names{"rule"};
+  static const std::vector<std::string> names{"rule", "m1", "m2", "m3", "m4", "m5"};
   return names;
 }
 
@@ -130,12 +130,20 @@ const std::vector<Setting>& settings() {
          c.seed = static_cast<std::uint64_t>(n);
          return std::string();
        }},
-      {"controller", "NAME", "CAV controller: rule (the rule-based baseline)",
+      {"controller", "NAME", "rule (rule-based baseline), or a model: m1 XP-MARL, m2 MAPPO, m3 opponent modelling, m4 random priorities, m5 communication noise",
        [](RunConfig& c, const std::string& v) {
          for (const auto& k : knownControllers())
            if (k == v) return c.controller = v, std::string();
-         return "--controller '" + v + "': unknown controller (known: rule)";
+         return "--controller '" + v + "': unknown controller (known: rule, m1, m2, m3, m4, m5)";
        }},
+      {"policy", "FILE|random", "policy file of a model (m1..m5), or random: untrained networks",
+       [](RunConfig& c, const std::string& v) { c.policy = v; return std::string(); }},
+      {"sequential", nullptr, "XP-MARL: one policy pass per agent in rank order (default: one per dependency level)",
+       [](RunConfig& c, const std::string&) { c.sequential = true; return std::string(); }},
+      {"noise-reference-layout", nullptr, "M5: the reference code's noise layout, with noise on zero placeholders",
+       [](RunConfig& c, const std::string&) { c.noise_reference_layout = true; return std::string(); }},
+      {"obs-output", "FILE", "per-step observations of every agent as JSON lines",
+       [](RunConfig& c, const std::string& v) { c.obs_output = v; return std::string(); }},
       {"background", "N", "SUMO-driven vehicles on the same net (default 0)",
        [](RunConfig& c, const std::string& v) { return setCount(c.background, v, 0, "background"); }},
       {"fcd-output", "FILE", "SUMO floating car data (positions with 6 decimals)",
@@ -236,6 +244,8 @@ void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std
     if (!s->arg && text == "false") {
       if (name == "gui") config.gui = false;
       if (name == "quiet") config.progress = true;
+      if (name == "sequential") config.sequential = false;
+      if (name == "noise-reference-layout") config.noise_reference_layout = false;
       continue;
     }
     std::string p = s->set(config, text);
@@ -245,18 +255,28 @@ void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std
 
 void validate(RunConfig& c, std::vector<std::string>& problems) {
   const bool remote = c.sumo_port > 0 && !c.gui;
-  if (!c.scenario.empty()) return;  // files come from the scenario, checked when it is loaded
-  if (c.net.empty() && !remote) {
-    problems.push_back("--net is required (a SUMO .net.xml file)");
+  if (c.controller == "rule" && !c.policy.empty())
+    problems.push_back("--policy: the rule-based controller uses no policy");
+  if (c.controller != "rule" && c.policy.empty())
+    problems.push_back("--controller " + c.controller + " needs --policy FILE (or --policy random for untrained networks)");
+  if (!c.policy.empty() && c.policy != "random") checkReadableFile("--policy", c.policy, problems);
+  if (!c.obs_output.empty()) checkOutputFile("--obs-output", c.obs_output, problems);
+  // With a scenario the files come from it (checked when it is loaded), unless given here.
+  if (c.scenario.empty()) {
+    if (c.net.empty() && !remote) {
+      problems.push_back("--net is required (a SUMO .net.xml file)");
+    } else if (!c.net.empty()) {
+      checkReadableFile("--net", c.net, problems);
+    }
+    if (!c.net.empty()) {
+      const std::string dir = directoryOf(c.net);
+      if (c.routes.empty() && isRegularFile(dir + "/cpm_loops.rou.xml")) c.routes = {dir + "/cpm_loops.rou.xml"};
+      if (c.additional.empty() && isRegularFile(dir + "/cpm_vtypes.add.xml")) c.additional = {dir + "/cpm_vtypes.add.xml"};
+    }
+    if (c.routes.empty() && !remote) problems.push_back("--routes is required for this network (SUMO route files)");
   } else if (!c.net.empty()) {
     checkReadableFile("--net", c.net, problems);
   }
-  if (!c.net.empty()) {
-    const std::string dir = directoryOf(c.net);
-    if (c.routes.empty() && isRegularFile(dir + "/cpm_loops.rou.xml")) c.routes = {dir + "/cpm_loops.rou.xml"};
-    if (c.additional.empty() && isRegularFile(dir + "/cpm_vtypes.add.xml")) c.additional = {dir + "/cpm_vtypes.add.xml"};
-  }
-  if (c.routes.empty() && !remote) problems.push_back("--routes is required for this network (SUMO route files)");
   for (const auto& r : c.routes) checkReadableFile("--routes", r, problems);
   for (const auto& a : c.additional) checkReadableFile("--additional", a, problems);
   if (!c.fcd_output.empty()) checkOutputFile("--fcd-output", c.fcd_output, problems);
@@ -358,6 +378,10 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"steps", c.steps},
                         {"seed", c.seed},
                         {"controller", c.controller},
+                        {"policy", c.policy},
+                        {"obs_output", c.obs_output},
+                        {"sequential", c.sequential},
+                        {"noise_reference_layout", c.noise_reference_layout},
                         {"background", c.background},
                         {"fcd_output", c.fcd_output},
                         {"metrics_output", c.metrics_output},

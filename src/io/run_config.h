@@ -25,7 +25,11 @@ struct RunConfig {
   int agents = 15;                      // with a scenario: 0 until resolved = the scenario's
   int steps = 1200;                     // with a scenario: 0 until resolved = the scenario's episode length
   std::uint64_t seed = 0;
-  std::string controller = "rule";
+  std::string controller = "rule";       // rule, m1, m2, m3, m4, m5
+  std::string policy;                    // m1..m5: a policy file, or "random" (untrained networks)
+  std::string obs_output;                // JSON lines: step, agent, rank, observation
+  bool sequential = false;               // one policy pass per agent instead of one per dependency level
+  bool noise_reference_layout = false;   // M5: the reference code's noise layout and placeholder noise
   int background = 0;
   std::string fcd_output;
   std::string metrics_output;

@@ -1,0 +1,78 @@
+#pragma once
+// LibTorch actors behind the torch-free policy interfaces of src/xp, and the policy file they load from.
+// This header includes no torch: controllers and programs use it without compiling LibTorch.
+//
+// Policy file: the actors' weights as one torch::pickle_save dict {name: float32 tensor}, which Python
+// reads with torch.load(path): "decision.layers.<i>.weight|bias" and, for XP-MARL (M1/M5), the priority
+// actor under "priority.layers...". The architecture (observation width, hidden size, depth) is read from
+// the shapes; the scale mapping is the SPEC §7.1 default. Loading validates names and shapes and throws
+// Error naming the file for a missing, truncated or foreign file.
+//
+// Evaluation (SPEC §7.1): actions are the TanhNormal mode. Sampling mode draws each agent's standard
+// normal noise once per step in beginStep(), so an agent's action depends only on its own row and index.
+// Every forward pass runs on a batch of all n agents with each agent at its own row (others zero), so a
+// row's arithmetic never depends on which agents share the pass: sequential and level-batched
+// propagation give bit-identical actions.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "xp/decision_policy.h"
+#include "xp/priority_policy.h"
+
+namespace xpmarl {
+
+struct PolicyWeights;  // the actors (opaque here)
+
+struct PolicyShape {
+  int decision_obs = 0;  // 32 (M2) or 36 (M1, M3, M4, M5)
+  bool has_priority = false;
+};
+
+class PolicySet {
+ public:
+  static PolicySet load(const std::string& path);
+  // Freshly initialised actors (LibTorch default init) from a seed: for --policy random, and training.
+  static PolicySet random(int decision_obs, bool with_priority, std::uint64_t seed);
+  PolicySet(PolicySet&&) noexcept;
+  PolicySet& operator=(PolicySet&&) noexcept;
+  ~PolicySet();
+
+  PolicyShape shape() const;
+  void save(const std::string& path) const;  // atomically
+  PolicyWeights& weights() { return *weights_; }
+
+ private:
+  explicit PolicySet(std::unique_ptr<PolicyWeights> w);
+  std::unique_ptr<PolicyWeights> weights_;
+};
+
+class TorchDecisionPolicy final : public DecisionPolicy {
+ public:
+  // sample: draw actions (training); otherwise the mode (evaluation).
+  TorchDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed);
+  int observationSize() const override;
+  // Fixes this step's batch (n agents) and, when sampling, draws each agent's noise.
+  void beginStep(int n_agents);
+  Eigen::MatrixX2d act(const ObservationBatch& rows, const std::vector<int>& agents) override;
+
+ private:
+  struct State;
+  std::shared_ptr<State> state_;
+};
+
+class TorchPriorityPolicy final : public PriorityPolicy {
+ public:
+  TorchPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed);  // throws if the set has none
+  int observationSize() const override;
+  std::vector<double> scores(const ObservationBatch& observations) override;
+
+ private:
+  struct State;
+  std::shared_ptr<State> state_;
+};
+
+// Sets LibTorch's thread counts once (Debian's LibTorch otherwise uses 1 thread here).
+void useTorchThreads(int n);
+
+}  // namespace xpmarl
