@@ -4,7 +4,7 @@ set_target_properties(xpmarl-bench-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${C
 target_compile_definitions(xpmarl-bench-cosim PRIVATE XPMARL_DEFAULT_NET_DIR="${CMAKE_SOURCE_DIR}/sumo_net")
 
 add_executable(xpmarl-bench-xp bench_xp_decision.cpp)
-target_link_libraries(xpmarl-bench-xp PRIVATE xpmarl)
+target_link_libraries(xpmarl-bench-xp PRIVATE xpmarl_rl)
 set_target_properties(xpmarl-bench-xp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(xpmarl-bench-env bench_env.cpp)
 target_link_libraries(xpmarl-bench-env PRIVATE xpmarl)

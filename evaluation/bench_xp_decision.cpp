@@ -1,12 +1,12 @@
-// xpmarl-bench-xp: per-step decision latency of XP-MARL action propagation (SPEC §7.4), CPU, one thread.
-// One step = rank the agents (argsort of random priority scores; the priority network's own forward pass is
-// not included) + propagation with the decision policy, here an Eigen MLP of the real size (36 -> 256 -> 256
-// -> 4, tanh, random weights, deterministic mode action). Neighbour graphs come from random positions in the
-// 4.5 x 4.0 m CPM world (2 nearest centres), re-drawn every step like the ranks.
-// Cases: 15 and 200 agents; sequential (one pass per agent, the reference), level-batched (one pass per
-// dependency level) and, for comparison, opponent modelling (M3, two passes of all agents).
-// It also reports how far level-batched actions are from sequential ones with this batched (GEMM) MLP: the
-// bit-identity guarantee needs a batch-invariant policy, which a GEMM over k rows vs. k GEMVs need not be.
+// xpmarl-bench-xp: per-step decision latency of XP-MARL (SPEC §7.4), CPU, one LibTorch thread, with the
+// networks xpmarl-sumo runs (LibTorch actors of the real size, 2 x 256 tanh, randomly initialised,
+// deterministic mode actions). One step = the priority actor's pass on all agents + rank (argsort) + the
+// decision passes with action propagation. Observations are random; neighbour graphs come from random
+// positions in the 4.5 x 4.0 m CPM world (2 nearest centres), re-drawn every step.
+// Cases: 15 and 200 agents; sequential (one pass per agent in rank order, the reference), level-batched
+// (one pass per dependency level) and, for comparison, opponent modelling (M3, two passes of all agents).
+// It also reports the largest difference between level-batched and sequential actions on the same inputs
+// (0 expected: every pass runs on the full agent batch, each agent at its own row).
 // usage: xpmarl-bench-xp [--steps N] [--seed S] [--json FILE]
 #include <algorithm>
 #include <chrono>
@@ -21,55 +21,18 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "rl/torch_policy.h"
 #include "xp/action_propagator.h"
 #include "xp/opponent_modeling.h"
 #include "xp/priority_ranker.h"
 
 namespace {
 
-constexpr int kObs = 36, kHidden = 256;
-constexpr double kMaxSteering = 0.6108652381980153;
-
-// The decision actor's shape (SPEC §7.1); output (loc_v, loc_delta, raw_scale_v, raw_scale_delta), the action
-// is the TanhNormal mode tanh(loc) * [max_speed, max_steering].
-class MlpPolicy : public xpmarl::DecisionPolicy {
- public:
-  explicit MlpPolicy(std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    auto init = [&](Eigen::MatrixXd& w, Eigen::RowVectorXd& b, int in, int out) {
-      std::uniform_real_distribution<double> u(-1.0 / std::sqrt(in), 1.0 / std::sqrt(in));  // torch's default
-      w.resize(in, out);
-      b.resize(out);
-      for (Eigen::Index i = 0; i < w.size(); ++i) w.data()[i] = u(rng);
-      for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = u(rng);
-    };
-    init(w1_, b1_, kObs, kHidden);
-    init(w2_, b2_, kHidden, kHidden);
-    init(w3_, b3_, kHidden, 4);
-  }
-  int observationSize() const override { return kObs; }
-  Eigen::MatrixX2d act(const xpmarl::ObservationBatch& rows, const std::vector<int>&) override {
-    h1_.noalias() = rows * w1_;
-    h1_ = (h1_.rowwise() + b1_).array().tanh().matrix();
-    h2_.noalias() = h1_ * w2_;
-    h2_ = (h2_.rowwise() + b2_).array().tanh().matrix();
-    out_.noalias() = h2_ * w3_;
-    out_.rowwise() += b3_;
-    Eigen::MatrixX2d a(rows.rows(), 2);
-    a.col(0) = out_.col(0).array().tanh().matrix();
-    a.col(1) = (out_.col(1).array().tanh() * kMaxSteering).matrix();
-    return a;
-  }
-
- private:
-  Eigen::MatrixXd w1_, w2_, w3_, h1_, h2_, out_;
-  Eigen::RowVectorXd b1_, b2_, b3_;
-};
+constexpr int kObs = 36;
 
 struct StepInput {
   xpmarl::ObservationBatch observations;
   std::vector<xpmarl::ObservedNeighbours> neighbours;
-  std::vector<double> scores;
 };
 
 StepInput randomStep(int n, std::mt19937_64& rng) {
@@ -90,8 +53,6 @@ StepInput randomStep(int n, std::mt19937_64& rng) {
   s.observations = xpmarl::ObservationBatch::Zero(n, kObs);
   for (int a = 0; a < n; ++a)
     for (int i = 0; i < 32; ++i) s.observations(a, i) = u(rng);
-  s.scores.resize(n);
-  for (double& v : s.scores) v = u(rng);
   return s;
 }
 
@@ -117,7 +78,9 @@ double quantile(std::vector<double> v, double q) {
 }
 
 Measured run(int n, Mode mode, int steps, std::uint64_t seed) {
-  MlpPolicy policy(seed);
+  xpmarl::PolicySet set = xpmarl::PolicySet::random(kObs, true, seed);
+  xpmarl::TorchDecisionPolicy policy(set, false, seed);
+  xpmarl::TorchPriorityPolicy priority(set, false, seed);
   std::mt19937_64 rng(seed + static_cast<std::uint64_t>(n));
   Measured m;
   m.agents = n;
@@ -128,7 +91,9 @@ Measured run(int n, Mode mode, int steps, std::uint64_t seed) {
   for (int t = -warmup; t < steps; ++t) {
     const StepInput in = randomStep(n, rng);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<int> rank = xpmarl::rankByPriority(in.scores);
+    policy.beginStep(n);
+    const std::vector<int> rank =
+        xpmarl::rankByPriority(priority.scores(in.observations.leftCols(32)));
     xpmarl::PropagationResult r;
     if (mode == Mode::Sequential) r = xpmarl::propagateSequential(in.observations, in.neighbours, rank, policy);
     else if (mode == Mode::LevelBatched)
@@ -141,6 +106,7 @@ Measured run(int n, Mode mode, int steps, std::uint64_t seed) {
     m.passes_max = std::max(m.passes_max, r.policy_passes);
     m.max_batch_mean += r.max_batch;
     if (mode == Mode::LevelBatched) {
+      policy.beginStep(n);
       const xpmarl::PropagationResult s = xpmarl::propagateSequential(in.observations, in.neighbours, rank, policy);
       m.max_abs_diff = std::max(m.max_abs_diff, (s.actions - r.actions).cwiseAbs().maxCoeff());
     }
@@ -174,6 +140,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    xpmarl::useTorchThreads(1);
     std::vector<Measured> rows;
     for (int n : {15, 200})
       for (Mode mode : {Mode::Sequential, Mode::LevelBatched, Mode::OpponentModeling})
