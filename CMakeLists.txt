@@ -33,6 +33,7 @@ if(XPMARL_RL_SOURCES)
 endif()
 
 add_subdirectory(controllers)
+add_subdirectory(training)
 add_subdirectory(evaluation)
 
 enable_testing()

@@ -1,0 +1,19 @@
+# xpmarl-train and its pieces. Three LibTorch translation units (fragment_collector, mappo_trainer and the
+# rl library); the loop, config and CLI are torch-free.
+add_library(xpmarl_training STATIC
+  train_config.cpp fragment_collector.cpp mappo_trainer.cpp train_run.cpp)
+target_include_directories(xpmarl_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(xpmarl_training PUBLIC xpmarl xpmarl_rl)
+target_compile_definitions(xpmarl_training PRIVATE XPMARL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sumo_net/scenarios")
+
+add_executable(xpmarl-train train_main.cpp)
+target_link_libraries(xpmarl-train PRIVATE xpmarl_training)
+set_target_properties(xpmarl-train PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The resume test (tests/rl/train_resume_test.cpp) runs this binary: build it before the rl tests.
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL _xpmarl_train_test_dependency)
+function(_xpmarl_train_test_dependency)
+  if(TARGET xpmarl_rl_tests)
+    add_dependencies(xpmarl_rl_tests xpmarl-train)
+  endif()
+endfunction()

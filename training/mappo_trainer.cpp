@@ -1,0 +1,246 @@
+#include "mappo_trainer.h"
+
+#include <chrono>
+
+#include <ATen/ATen.h>
+#include <torch/types.h>
+
+#include "geometry/error.h"
+#include "rl/checkpoint.h"
+#include "rl/gae.h"
+#include "rl/networks.h"
+#include "rl/policy_weights.h"
+#include "rl/ppo_loss.h"
+#include "rl/tanh_normal.h"
+#include "rl/torch_policy.h"
+
+namespace xpmarl {
+namespace {
+
+constexpr int kPriorityWidth = 32;
+
+std::vector<at::Tensor> parametersOf(std::initializer_list<torch::nn::Module*> modules) {
+  std::vector<at::Tensor> out;
+  for (torch::nn::Module* m : modules)
+    for (const at::Tensor& p : m->parameters()) out.push_back(p);
+  return out;
+}
+
+// Concatenates one float field of all fragments into a tensor of the given (whole) shape.
+at::Tensor stack(const std::vector<Fragment>& batch, std::vector<float> Fragment::*field,
+                 std::vector<int64_t> shape) {
+  std::size_t total = 0;
+  for (const Fragment& f : batch) total += (f.*field).size();
+  at::Tensor t = at::empty({static_cast<int64_t>(total)}, at::kFloat);
+  float* dst = t.data_ptr<float>();
+  for (const Fragment& f : batch) dst = std::copy((f.*field).begin(), (f.*field).end(), dst);
+  int64_t expected = 1;
+  for (int64_t d : shape) expected *= d;
+  if (expected != static_cast<int64_t>(total)) throw Error("training: a fragment field has the wrong size");
+  return t.view(shape);
+}
+
+at::Tensor flags(const std::vector<Fragment>& batch, std::vector<std::uint8_t> Fragment::*field) {
+  const int64_t F = static_cast<int64_t>(batch.size()), L = batch.front().steps;
+  at::Tensor t = at::empty({F, L}, at::kBool);
+  bool* dst = t.data_ptr<bool>();
+  for (const Fragment& f : batch)
+    for (std::uint8_t v : f.*field) *dst++ = v != 0;
+  return t;
+}
+
+// One stage's data for the update, flattened over (fragment, step): [N, agents, ...].
+struct StageData {
+  at::Tensor obs, z, logp_old, advantages, value_targets;
+};
+
+}  // namespace
+
+struct MappoTrainer::Impl {
+  TrainConfig config;
+  int n_agents;
+  PolicySet policies;
+  CentralCritic decision_critic{nullptr}, priority_critic{nullptr};
+  std::unique_ptr<PpoOptimizer> decision_opt, priority_opt;
+  at::Generator generator;  // minibatch order and entropy samples
+
+  Impl(const TrainConfig& c, int n)
+      : config(c),
+        n_agents(n),
+        policies(PolicySet::random(c.usesActionSlots() ? 36 : 32, c.hasPriorityActor(), c.seed)) {
+    // Networks in a fixed order from the run seed: decision actor, priority actor, decision critic,
+    // priority critic (the PolicySet's own actors are replaced so the config's network settings apply).
+    seedTorch(c.seed);
+    PolicyWeights& w = policies.weights();
+    const int width = c.usesActionSlots() ? 36 : 32;
+    w.decision = ActorNet(width, 2, c.network);
+    if (c.hasPriorityActor()) w.priority = ActorNet(kPriorityWidth, 1, c.network);
+    decision_critic = CentralCritic(n, width, c.network);
+    if (c.hasPriorityActor()) priority_critic = CentralCritic(n, kPriorityWidth, c.network);
+    decision_opt = std::make_unique<PpoOptimizer>(parametersOf({w.decision.get(), decision_critic.get()}), c.ppo);
+    if (c.hasPriorityActor()) {
+      PpoConfig pc = c.ppo;
+      if (c.reference_shared_advantage) pc.decay_lr = false;
+      priority_opt = std::make_unique<PpoOptimizer>(parametersOf({w.priority.get(), priority_critic.get()}), pc);
+    }
+    generator = makeTorchGenerator(deriveSeed(c.seed, {0x7570646174ULL}));
+  }
+
+  // GAE for one stage. obs [F, L, n, W]; boot_obs [B, n, W] at the truncated steps in (fragment, step) order.
+  std::pair<at::Tensor, at::Tensor> gae(CentralCritic& critic, const at::Tensor& obs, const at::Tensor& boot_obs,
+                                        const std::vector<Fragment>& batch, const at::Tensor& rewards,
+                                        const at::Tensor& terminated, const at::Tensor& truncated) {
+    torch::NoGradGuard no_grad;
+    const at::Tensor values = critic->forward(obs);  // [F, L, n]
+    at::Tensor next = at::zeros_like(values);
+    next.narrow(1, 0, values.size(1) - 1).copy_(values.narrow(1, 1, values.size(1) - 1));
+    if (boot_obs.numel() > 0) {
+      const at::Tensor boot = critic->forward(boot_obs);  // [B, n]
+      int64_t b = 0;
+      for (std::size_t fi = 0; fi < batch.size(); ++fi)
+        for (int t : batch[fi].bootstrap_steps) next[static_cast<int64_t>(fi)][t].copy_(boot[b++]);
+    }
+    // computeGae wants time first: [L, F, n] and flags [L, F].
+    const GaeResult g = computeGae(rewards.transpose(0, 1), values.transpose(0, 1), next.transpose(0, 1),
+                                   terminated.transpose(0, 1), truncated.transpose(0, 1), config.ppo.gamma,
+                                   config.ppo.lambda);
+    return {g.advantages.transpose(0, 1).contiguous(), g.value_targets.transpose(0, 1).contiguous()};
+  }
+
+  StageStats step(ActorNet& actor, CentralCritic& critic, PpoOptimizer& opt, const ActionBox& box,
+                  const StageData& d, const at::Tensor& idx, StageStats& acc) {
+    const at::Tensor obs = d.obs.index_select(0, idx);
+    const NormalParams p = actor->forward(obs);
+    const TanhNormal dist(p.loc, p.scale, box);
+    const at::Tensor logp = dist.logProbOfLatent(d.z.index_select(0, idx));
+    const at::Tensor entropy = dist.entropyEstimate(generator);
+    const at::Tensor values = critic->forward(obs);
+    const PpoLossTerms terms = ppoLoss(logp, d.logp_old.index_select(0, idx), d.advantages.index_select(0, idx),
+                                       entropy, values, d.value_targets.index_select(0, idx), config.ppo);
+    acc.grad_norm += opt.step(terms.total);
+    acc.objective += terms.objective.item<double>();
+    acc.critic += terms.critic.item<double>();
+    acc.entropy += terms.entropy.item<double>();
+    return acc;
+  }
+};
+
+MappoTrainer::MappoTrainer(const TrainConfig& config, int n_agents)
+    : impl_(std::make_unique<Impl>(config, n_agents)) {}
+MappoTrainer::~MappoTrainer() = default;
+
+PolicySet& MappoTrainer::policies() { return impl_->policies; }
+std::int64_t MappoTrainer::iteration() const { return impl_->decision_opt->iteration(); }
+double MappoTrainer::decisionLearningRate() const { return impl_->decision_opt->learningRate(); }
+double MappoTrainer::priorityLearningRate() const {
+  return impl_->priority_opt ? impl_->priority_opt->learningRate() : 0.0;
+}
+
+void MappoTrainer::endIteration() {
+  impl_->decision_opt->endIteration();
+  if (impl_->priority_opt) impl_->priority_opt->endIteration();
+}
+
+UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
+  Impl& m = *impl_;
+  const auto start = std::chrono::steady_clock::now();
+  if (batch.empty()) throw Error("training: an empty batch");
+  const int64_t F = static_cast<int64_t>(batch.size()), L = batch.front().steps, n = m.n_agents;
+  const int64_t W = batch.front().decision_width;
+  for (const Fragment& f : batch)
+    if (f.steps != L || f.agents != n || f.decision_width != W || f.has_priority != m.config.hasPriorityActor())
+      throw Error("training: fragments of different shapes in one batch");
+  PolicyWeights& w = m.policies.weights();
+  const at::Tensor rewards = stack(batch, &Fragment::rewards, {F, L, n});
+  const at::Tensor terminated = flags(batch, &Fragment::terminated);
+  const at::Tensor truncated = flags(batch, &Fragment::truncated);
+  int64_t boots = 0;
+  for (const Fragment& f : batch) boots += static_cast<int64_t>(f.bootstrap_steps.size());
+  const int64_t N = F * L;
+
+  auto prepare = [&](ActorNet& actor, CentralCritic& critic, const ActionBox& box, at::Tensor obs, at::Tensor z,
+                     at::Tensor boot) {
+    StageData d;
+    auto [adv, vt] = m.gae(critic, obs, boot, batch, rewards, terminated, truncated);
+    torch::NoGradGuard no_grad;
+    const NormalParams p = actor->forward(obs);
+    d.logp_old = TanhNormal(p.loc, p.scale, box).logProbOfLatent(z).reshape({N, n});
+    d.obs = obs.reshape({N, n, obs.size(-1)});
+    d.z = z.reshape({N, n, z.size(-1)});
+    d.advantages = adv.reshape({N, n});
+    d.value_targets = vt.reshape({N, n});
+    return d;
+  };
+  StageData dec = prepare(w.decision, m.decision_critic, w.decision_box, stack(batch, &Fragment::decision_obs, {F, L, n, W}),
+                          stack(batch, &Fragment::decision_z, {F, L, n, 2}),
+                          stack(batch, &Fragment::bootstrap_decision_obs, {boots, n, W}));
+  StageData pri;
+  const bool prio = m.config.hasPriorityActor();
+  if (prio) {
+    pri = prepare(w.priority, m.priority_critic, w.priority_box,
+                  stack(batch, &Fragment::priority_obs, {F, L, n, kPriorityWidth}),
+                  stack(batch, &Fragment::priority_z, {F, L, n, 1}),
+                  stack(batch, &Fragment::bootstrap_priority_obs, {boots, n, kPriorityWidth}));
+    if (m.config.reference_shared_advantage) {
+      dec.advantages = pri.advantages;
+      dec.value_targets = pri.value_targets;
+    }
+  }
+
+  UpdateStats stats;
+  const int64_t mb = m.config.ppo.minibatch;
+  int64_t steps = 0;
+  for (int e = 0; e < m.config.ppo.epochs; ++e) {
+    const at::Tensor perm = at::randperm(N, m.generator, at::TensorOptions().dtype(at::kLong));
+    for (int64_t s = 0; s + mb <= N; s += mb) {
+      const at::Tensor idx = perm.narrow(0, s, mb);
+      m.step(w.decision, m.decision_critic, *m.decision_opt, w.decision_box, dec, idx, stats.decision);
+      if (prio) m.step(w.priority, m.priority_critic, *m.priority_opt, w.priority_box, pri, idx, stats.priority);
+      ++steps;
+    }
+  }
+  for (StageStats* s : {&stats.decision, &stats.priority}) {
+    s->objective /= steps;
+    s->critic /= steps;
+    s->entropy /= steps;
+    s->grad_norm /= steps;
+  }
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
+void MappoTrainer::saveCheckpoint(const std::string& path) const {
+  Impl& m = *impl_;
+  CheckpointContents c;
+  c.modules = {{"decision_actor", m.policies.weights().decision.get()}, {"decision_critic", m.decision_critic.get()}};
+  c.optimizers = {{"decision", m.decision_opt.get()}};
+  if (m.priority_opt) {
+    c.modules.push_back({"priority_actor", m.policies.weights().priority.get()});
+    c.modules.push_back({"priority_critic", m.priority_critic.get()});
+    c.optimizers.push_back({"priority", m.priority_opt.get()});
+  }
+  c.generators = {{"update", &m.generator}};
+  c.global_generator = true;
+  c.iteration = iteration();
+  xpmarl::saveCheckpoint(path, c);
+}
+
+void MappoTrainer::loadCheckpoint(const std::string& path) {
+  Impl& m = *impl_;
+  CheckpointContents c;
+  c.modules = {{"decision_actor", m.policies.weights().decision.get()}, {"decision_critic", m.decision_critic.get()}};
+  c.optimizers = {{"decision", m.decision_opt.get()}};
+  if (m.priority_opt) {
+    c.modules.push_back({"priority_actor", m.policies.weights().priority.get()});
+    c.modules.push_back({"priority_critic", m.priority_critic.get()});
+    c.optimizers.push_back({"priority", m.priority_opt.get()});
+  }
+  c.generators = {{"update", &m.generator}};
+  c.global_generator = true;
+  xpmarl::loadCheckpoint(path, c);
+  if (c.iteration != iteration())
+    throw Error("checkpoint '" + path + "': iteration " + std::to_string(c.iteration) +
+                " does not match its optimiser's schedule (" + std::to_string(iteration()) + ")");
+}
+
+}  // namespace xpmarl

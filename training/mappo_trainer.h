@@ -1,0 +1,55 @@
+#pragma once
+// The MAPPO learner of one run (SPEC §7.2, §7.3): the actors (a PolicySet), one centralised critic per PPO
+// stage, one Adam optimiser per stage, and the update over one iteration's fragments.
+//
+// Stages: the decision stage always; the priority stage for M1/M5. Per minibatch the decision loss steps
+// first, then the priority loss on the same minibatch (SPEC §7.3). Advantages: each stage's GAE with its
+// own critic (default); with reference_shared_advantage both actors use the priority critic's advantage,
+// the decision critic regresses on the priority critic's value targets, and the priority lr is not decayed
+// (the reference's behaviour). Without a priority stage the switch only changes nothing.
+// GAE runs once per iteration before the epochs with the weights that collected the batch; the old
+// log-probabilities are evaluated then too, from the stored latents (exact, no atanh round trip).
+// Torch-free header.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fragment.h"
+#include "train_config.h"
+
+namespace xpmarl {
+
+class PolicySet;
+
+struct StageStats {
+  double objective = 0, critic = 0, entropy = 0, grad_norm = 0;  // means over the gradient steps
+};
+
+struct UpdateStats {
+  StageStats decision, priority;
+  double seconds = 0;
+};
+
+class MappoTrainer {
+ public:
+  MappoTrainer(const TrainConfig& config, int n_agents);  // seeds torch with config.seed, builds the networks
+  ~MappoTrainer();
+
+  PolicySet& policies();
+  // Fragments of one iteration, all collected with the current weights, in index order.
+  UpdateStats update(const std::vector<Fragment>& batch);
+  void endIteration();  // lr schedule step; iteration() advances
+  std::int64_t iteration() const;
+  double decisionLearningRate() const;
+  double priorityLearningRate() const;  // 0 without a priority stage
+
+  void saveCheckpoint(const std::string& path) const;
+  void loadCheckpoint(const std::string& path);  // iteration() follows the file
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace xpmarl

@@ -1,0 +1,50 @@
+#pragma once
+// One training run as data (DESIGN "Configs are data"): the model variant, the scenario, the batch layout,
+// PPO and network settings, seeds and the switches that choose between the reference's behaviour and a
+// clean one. Torch-free. JSON keys are the field names; see docs/TRAINING.md.
+//
+// Batch layout: an iteration collects frames_per_iteration env-steps as fragments of fragment_steps steps.
+// Fragment f of iteration k is a pure function of (weights, seed, k, f): its env reset seeds and its
+// sampling noise derive from those numbers only, so a run does not depend on which process collects which
+// fragment, and a resumed run repeats exactly what the uninterrupted one would have done.
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "rl/mappo_config.h"
+
+namespace xpmarl {
+
+enum class TrainVariant { M1, M2, M3, M4, M5 };
+
+struct TrainConfig {
+  std::string model = "m1";                    // m1..m5 (SPEC §7.5)
+  std::string scenario = "cpm_intersection";   // a scenario name (sumo_net/scenarios) or a JSON file
+  std::uint64_t seed = 0;                      // run seed: network init, minibatch order, every fragment
+  int frames_per_iteration = 4096;             // env-steps per iteration (each carries all agents)
+  int fragment_steps = 128;                    // env-steps per fragment (SPEC §7.2: 32 envs x 128)
+  bool reference_shared_advantage = false;     // SPEC §7.3 reference behaviour (see train_config.cpp)
+  bool bootstrap_time_limit = true;            // time-limit ends bootstrap V(s_T) (clean); false: terminated
+  int checkpoint_every = 10;                   // iterations between checkpoints (also on a new best)
+  int torch_threads = 2;                       // LibTorch intra-op threads of the learner
+  bool noise_reference_layout = false;         // M5: the reference's noise layout quirk (SPEC §7.5)
+  PpoConfig ppo;
+  NetworkConfig network;
+
+  TrainVariant variant() const;
+  bool hasPriorityActor() const;  // M1, M5
+  bool usesActionSlots() const;   // all but M2 (36-value decision observation)
+  int fragmentsPerIteration() const { return frames_per_iteration / fragment_steps; }
+};
+
+// Reads and validates a config file; every problem (unknown key, wrong type, bad value) is collected and
+// thrown as one Error naming the file and the key.
+TrainConfig loadTrainConfig(const std::string& path);
+TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where);
+nlohmann::json toJson(const TrainConfig& c);
+
+// Deterministic 64-bit seed from a run seed and a path of indices (splitmix64 chain).
+std::uint64_t deriveSeed(std::uint64_t seed, std::initializer_list<std::uint64_t> path);
+
+}  // namespace xpmarl

@@ -1,0 +1,77 @@
+// xpmarl-train: MAPPO training of the XP-MARL variants M1..M5 on the SUMO co-simulation (SPEC §7).
+//   xpmarl-train --config training/configs/m1.json --out runs/m1 [--threads N] [--stop-after K]
+//   xpmarl-train --resume runs/m1 [--threads N] [--stop-after K]
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "geometry/error.h"
+#include "train_config.h"
+#include "train_run.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: xpmarl-train --config FILE --out DIR [--threads N] [--stop-after K]\n"
+    "       xpmarl-train --resume DIR [--threads N] [--stop-after K]\n"
+    "  --config FILE    training config (training/configs/m1.json ... m5.json)\n"
+    "  --out DIR        new run directory (config.json, run.json, train.csv, checkpoints, best_policy.pt)\n"
+    "  --resume DIR     continue the run in DIR from its last checkpoint\n"
+    "  --threads N      LibTorch threads (default: the config's torch_threads)\n"
+    "  --stop-after K   stop once K iterations are done, with a checkpoint (the lr schedule keeps the\n"
+    "                   config's horizon; --resume continues)\n";
+
+int parseInt(const std::string& flag, const std::string& v, int min) {
+  try {
+    std::size_t used = 0;
+    const long x = std::stol(v, &used);
+    if (used == v.size() && x >= min && x < 1'000'000'000) return static_cast<int>(x);
+  } catch (const std::exception&) {
+  }
+  throw xpmarl::Error(flag + ": expected an integer >= " + std::to_string(min) + ", got '" + v + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path, out, resume;
+  xpmarl::TrainOptions options;
+  options.progress = &std::cout;
+  for (int i = 0; i < argc; ++i) options.command_line += (i ? " " : "") + std::string(argv[i]);
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw xpmarl::Error(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--config") config_path = value();
+      else if (a == "--out") out = value();
+      else if (a == "--resume") resume = value();
+      else if (a == "--threads") options.threads = parseInt(a, value(), 1);
+      else if (a == "--stop-after") options.stop_after = parseInt(a, value(), 0);
+      else if (a == "--help" || a == "-h") {
+        std::cout << kUsage;
+        return 0;
+      } else
+        throw xpmarl::Error("unknown argument '" + a + "'");
+    }
+    if (!resume.empty()) {
+      if (!config_path.empty() || !out.empty()) throw xpmarl::Error("--resume DIR takes no --config or --out");
+      options.out_dir = resume;
+      xpmarl::resumeTraining(options);
+    } else {
+      if (config_path.empty() || out.empty()) throw xpmarl::Error("--config FILE and --out DIR are required");
+      options.out_dir = out;
+      xpmarl::startTraining(xpmarl::loadTrainConfig(config_path), options);
+    }
+  } catch (const xpmarl::Error& e) {
+    std::cerr << "xpmarl-train: " << e.what() << "\n";
+    if (argc <= 1) std::cerr << kUsage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "xpmarl-train: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,269 @@
+#include "train_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "env/xp_env.h"
+#include "fragment_collector.h"
+#include "geometry/error.h"
+#include "io/atomic_file.h"
+#include "mappo_trainer.h"
+#include "rl/torch_policy.h"
+
+namespace fs = std::filesystem;
+
+namespace xpmarl {
+namespace {
+
+constexpr int kCheckpointsKept = 2;
+const char* kCsvHeader =
+    "iteration,frames,episodes,mean_episode_reward,collision_rate,mean_episode_length,"
+    "decision_objective,decision_critic,decision_entropy,decision_grad_norm,"
+    "priority_objective,priority_critic,priority_entropy,priority_grad_norm,"
+    "decision_lr,priority_lr,rollout_seconds,update_seconds,seconds,frames_per_second";
+
+struct Best {
+  double reward = -std::numeric_limits<double>::infinity();
+  int iteration = -1;
+};
+
+struct BatchStats {
+  int episodes = 0;
+  double mean_reward = 0, collision_rate = 0, mean_length = 0;
+};
+
+BatchStats summarise(const std::vector<Fragment>& batch) {
+  BatchStats s;
+  for (const Fragment& f : batch)
+    for (const EpisodeStat& e : f.episodes) {
+      ++s.episodes;
+      s.mean_reward += e.mean_agent_return;
+      s.collision_rate += e.collided ? 1.0 : 0.0;
+      s.mean_length += e.length;
+    }
+  if (s.episodes > 0) {
+    s.mean_reward /= s.episodes;
+    s.collision_rate /= s.episodes;
+    s.mean_length /= s.episodes;
+  }
+  return s;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json readJson(const std::string& path) {
+  try {
+    return nlohmann::json::parse(readFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error("'" + path + "': not valid JSON (" + e.what() + ")");
+  }
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long v = std::lround(s);
+  std::ostringstream o;
+  if (v >= 3600) o << v / 3600 << "h";
+  o << std::setw(v >= 3600 ? 2 : 1) << std::setfill('0') << (v % 3600) / 60 << "m" << std::setw(2) << v % 60 << "s";
+  return o.str();
+}
+
+EnvDef envDefFor(const TrainConfig& c) {
+  EnvDef def;
+  def.scenario = loadScenario(c.scenario, XPMARL_SCENARIO_DIR);
+  return def;
+}
+
+class Run {
+ public:
+  Run(const TrainConfig& config, const TrainOptions& options)
+      : cfg_(config), opt_(options), collector_(config, envDefFor(config)),
+        trainer_(config, collector_.agentCount()) {}
+
+  void writeStartFiles() {
+    writeFileAtomically(path("config.json"), toJson(cfg_).dump(2) + "\n");
+    nlohmann::json run = {{"sumo_version", collector_.sumoVersion()},
+                          {"seed", cfg_.seed},
+                          {"seeds",
+                           "network init and update order from 'seed'; fragment f of iteration k draws its env "
+                           "resets and sampling noise from splitmix64(seed, k, f, stream)"},
+                          {"torch_threads", threads()},
+                          {"agents", collector_.agentCount()},
+                          {"fragments_per_iteration", cfg_.fragmentsPerIteration()},
+                          {"command_line", opt_.command_line},
+                          {"started_utc", utcNow()}};
+    writeFileAtomically(path("run.json"), run.dump(2) + "\n");
+    std::ofstream csv(path("train.csv"), std::ios::trunc);
+    csv << kCsvHeader << "\n";
+    if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
+  }
+
+  void resumeFromCheckpoint() {
+    const nlohmann::json last = readJson(path("last_checkpoint.json"));
+    const std::string file = last.at("file").get<std::string>();
+    trainer_.loadCheckpoint(path(file));
+    if (trainer_.iteration() != last.at("iteration").get<std::int64_t>())
+      throw Error("'" + path("last_checkpoint.json") + "' and '" + file + "' disagree on the iteration");
+    best_.reward = last.at("best_reward").get<double>();
+    best_.iteration = last.at("best_iteration").get<int>();
+    // Rows after the checkpoint belong to iterations that will now run again.
+    std::ifstream in(path("train.csv"));
+    std::string line, kept;
+    std::getline(in, line);
+    kept = std::string(kCsvHeader) + "\n";
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      if (std::stoll(line.substr(0, line.find(','))) < trainer_.iteration()) kept += line + "\n";
+    }
+    writeFileAtomically(path("train.csv"), kept);
+    if (opt_.progress)
+      *opt_.progress << "resuming '" << opt_.out_dir << "' at iteration " << trainer_.iteration() << " (best "
+                     << best_.reward << " at iteration " << best_.iteration << ")\n";
+  }
+
+  int loop() {
+    const int total = cfg_.ppo.iterations;
+    const int fragments = cfg_.fragmentsPerIteration();
+    std::ofstream csv(path("train.csv"), std::ios::app);
+    csv << std::setprecision(9);
+    const auto start = std::chrono::steady_clock::now();
+    int done_here = 0;
+    while (trainer_.iteration() < total) {
+      const int k = static_cast<int>(trainer_.iteration());
+      if (opt_.stop_after >= 0 && k >= opt_.stop_after) break;
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<Fragment> batch;
+      batch.reserve(fragments);
+      for (int f = 0; f < fragments; ++f)
+        batch.push_back(collector_.collect(trainer_.policies(), static_cast<std::uint64_t>(k), k, f));
+      const double rollout_s = seconds(t0);
+      const BatchStats st = summarise(batch);
+      const bool new_best = st.episodes > 0 && st.mean_reward > best_.reward;
+      if (new_best) {
+        best_ = {st.mean_reward, k};
+        trainer_.policies().save(path("best_policy.pt"));
+        const nlohmann::json b = {{"iteration", k},
+                                  {"mean_episode_reward", st.mean_reward},
+                                  {"collision_rate", st.collision_rate},
+                                  {"episodes", st.episodes},
+                                  {"frames", static_cast<std::int64_t>(k + 1) * cfg_.frames_per_iteration},
+                                  {"note", "the weights that collected this iteration's episodes"}};
+        writeFileAtomically(path("best.json"), b.dump(2) + "\n");
+      }
+      const double lr_d = trainer_.decisionLearningRate(), lr_p = trainer_.priorityLearningRate();
+      const UpdateStats u = trainer_.update(batch);
+      trainer_.endIteration();
+      const double iter_s = seconds(t0);
+      ++done_here;
+      const double fps = cfg_.frames_per_iteration / iter_s;
+      csv << k << "," << static_cast<std::int64_t>(k + 1) * cfg_.frames_per_iteration << "," << st.episodes << ","
+          << st.mean_reward << "," << st.collision_rate << "," << st.mean_length << "," << u.decision.objective
+          << "," << u.decision.critic << "," << u.decision.entropy << "," << u.decision.grad_norm << ","
+          << u.priority.objective << "," << u.priority.critic << "," << u.priority.entropy << ","
+          << u.priority.grad_norm << "," << lr_d << "," << lr_p << "," << rollout_s << "," << u.seconds << ","
+          << iter_s << "," << fps << "\n";
+      csv.flush();
+      if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
+      if (opt_.progress) {
+        const double per_iter = seconds(start) / done_here;
+        int remaining = total - (k + 1);
+        if (opt_.stop_after >= 0) remaining = std::min(remaining, std::max(0, opt_.stop_after - (k + 1)));
+        std::ostringstream line;
+        line << std::fixed << "iter " << k + 1 << "/" << total << " | " << std::setprecision(0) << fps
+             << " frames/s (rollout " << cfg_.frames_per_iteration / rollout_s << "/s, update " << std::setprecision(1)
+             << u.seconds << " s) | ETA " << duration(per_iter * remaining) << " | reward " << std::setprecision(3)
+             << st.mean_reward << " (best " << best_.reward << " @" << best_.iteration << ") | collisions "
+             << std::setprecision(1) << 100.0 * st.collision_rate << " % of " << st.episodes << " episodes";
+        *opt_.progress << line.str() << std::endl;
+      }
+      const int done = k + 1;
+      if (done % cfg_.checkpoint_every == 0 || new_best || done == total || done == opt_.stop_after)
+        checkpoint();
+    }
+    if (trainer_.iteration() >= total) trainer_.policies().save(path("final_policy.pt"));
+    return static_cast<int>(trainer_.iteration());
+  }
+
+ private:
+  std::string path(const std::string& name) const { return (fs::path(opt_.out_dir) / name).string(); }
+  static double seconds(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  int threads() const { return opt_.threads > 0 ? opt_.threads : cfg_.torch_threads; }
+
+  void checkpoint() {
+    const std::int64_t k = trainer_.iteration();
+    std::ostringstream name;
+    name << "checkpoint_" << std::setw(6) << std::setfill('0') << k << ".pt";
+    trainer_.saveCheckpoint(path(name.str()));
+    const nlohmann::json last = {{"file", name.str()},
+                                 {"iteration", k},
+                                 {"best_reward", best_.reward},
+                                 {"best_iteration", best_.iteration}};
+    writeFileAtomically(path("last_checkpoint.json"), last.dump(2) + "\n");
+    // Keep the newest few: the one just written is named in last_checkpoint.json.
+    std::vector<std::string> all;
+    for (const auto& e : fs::directory_iterator(opt_.out_dir)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("checkpoint_", 0) == 0 && e.path().extension() == ".pt") all.push_back(n);
+    }
+    std::sort(all.begin(), all.end());
+    for (std::size_t i = 0; i + kCheckpointsKept < all.size(); ++i) fs::remove(path(all[i]));
+  }
+
+  TrainConfig cfg_;
+  TrainOptions opt_;
+  FragmentCollector collector_;
+  MappoTrainer trainer_;
+  Best best_;
+};
+
+}  // namespace
+
+int startTraining(const TrainConfig& config, const TrainOptions& options) {
+  if (options.out_dir.empty()) throw Error("--out DIR is required");
+  if (fs::exists(fs::path(options.out_dir) / "last_checkpoint.json") ||
+      fs::exists(fs::path(options.out_dir) / "train.csv"))
+    throw Error("'" + options.out_dir + "' already holds a training run (use --resume " + options.out_dir + ")");
+  fs::create_directories(options.out_dir);
+  useTorchThreads(options.threads > 0 ? options.threads : config.torch_threads);
+  Run run(config, options);
+  run.writeStartFiles();
+  return run.loop();
+}
+
+int resumeTraining(const TrainOptions& options) {
+  const std::string cfg_path = (fs::path(options.out_dir) / "config.json").string();
+  if (!fs::exists(fs::path(options.out_dir) / "last_checkpoint.json"))
+    throw Error("'" + options.out_dir + "' holds no checkpoint to resume from (no last_checkpoint.json)");
+  const TrainConfig config = loadTrainConfig(cfg_path);
+  useTorchThreads(options.threads > 0 ? options.threads : config.torch_threads);
+  Run run(config, options);
+  run.resumeFromCheckpoint();
+  return run.loop();
+}
+
+}  // namespace xpmarl
