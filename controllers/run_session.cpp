@@ -17,6 +17,7 @@ CoSimulationDef coSimulationDef(const RunConfig& c) {
   s.seed = static_cast<int>(c.seed % 2147483647ULL);
   s.fcd_output = c.fcd_output;
   s.log_file = c.sumo_log;
+  s.time_to_teleport = c.time_to_teleport;
   def.dynamics.vmas_drag = c.vmas_drag;
   def.background_vehicles = c.background;
   def.seed = c.seed * 2 + 1;  // background traffic: its own stream, apart from spawning

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -169,6 +171,16 @@ const std::vector<Setting>& settings() {
        }},
       {"cav-type", "TYPE", "SUMO vehicle type of CAVs and background vehicles (default cpm_lab)",
        [](RunConfig& c, const std::string& v) { c.cav_type = v; return std::string(); }},
+      {"time-to-teleport", "S", "SUMO teleports a background vehicle stuck this long (default -1: never)",
+       [](RunConfig& c, const std::string& v) {
+         try {
+           std::size_t used = 0;
+           const double t = std::stod(v, &used);
+           if (used == v.size() && std::isfinite(t) && (t > 0 || t == -1)) return c.time_to_teleport = t, std::string();
+         } catch (const std::exception&) {
+         }
+         return "--time-to-teleport '" + v + "': expected seconds > 0, or -1 for never";
+       }},
       {"quiet", nullptr, "no progress line",
        [](RunConfig& c, const std::string&) { c.progress = false; return std::string(); }},
   };
@@ -190,6 +202,7 @@ bool jsonToText(const nlohmann::json& v, const Setting& s, std::string& out) {
   }
   if (v.is_string()) return out = v.get<std::string>(), true;
   if (v.is_number_integer()) return out = std::to_string(v.get<long long>()), true;
+  if (v.is_number_float()) return out = v.dump(), true;
   if (v.is_boolean()) return out = v.get<bool>() ? "on" : "off", true;
   if (v.is_array()) {
     out.clear();
@@ -283,6 +296,15 @@ void validate(RunConfig& c, std::vector<std::string>& problems) {
   if (!c.metrics_output.empty()) checkOutputFile("--metrics-output", c.metrics_output, problems);
   if (!c.sumo_log.empty()) checkOutputFile("--sumo-log", c.sumo_log, problems);
   if (c.cav_type.empty()) problems.push_back("--cav-type must not be empty");
+  if (remote) {
+    // A running server was started with its own options; ours cannot reach it.
+    if (!c.fcd_output.empty()) problems.push_back("--fcd-output: not available with --sumo-port (start the server with --fcd-output)");
+    if (!c.sumo_log.empty()) problems.push_back("--sumo-log: not available with --sumo-port (start the server with --error-log)");
+  }
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if (c.gui && (!display || !*display) && (!wayland || !*wayland))
+    problems.push_back("--gui needs a display: DISPLAY is not set (run without --gui, or under X/Xvfb)");
 }
 
 }  // namespace
@@ -391,6 +413,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"sumo_host", c.sumo_host},
                         {"vmas_drag", c.vmas_drag},
                         {"cav_type", c.cav_type},
+                        {"time_to_teleport", c.time_to_teleport},
                         {"quiet", !c.progress}};
 }
 

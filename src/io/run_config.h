@@ -39,6 +39,7 @@ struct RunConfig {
   std::string sumo_host = "127.0.0.1";
   bool vmas_drag = true;
   std::string cav_type = "cpm_lab";
+  double time_to_teleport = -1;          // SUMO's --time-to-teleport for jams of background traffic
   bool progress = true;
 };
 

@@ -19,18 +19,22 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
+std::string step_text(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
 std::vector<std::string> commandLine(const SumoConnectionDef& def, const std::string& binary) {
   std::vector<std::string> args{binary, "--net-file", def.net_file};
   if (!def.route_files.empty()) args.insert(args.end(), {"--route-files", joined(def.route_files)});
   if (!def.additional_files.empty()) args.insert(args.end(), {"--additional-files", joined(def.additional_files)});
-  std::ostringstream step;
-  step.precision(17);
-  step << def.step_length;
-  args.insert(args.end(), {"--step-length", step.str(), "--seed", std::to_string(def.seed),
+  args.insert(args.end(), {"--step-length", step_text(def.step_length), "--seed", std::to_string(def.seed),
                            // SUMO's own collision bookkeeping, recorded next to ours: warn and keep going.
                            "--collision.action", "warn", "--collision.check-junctions", "true",
                            "--collision.mingap-factor", "0", "--no-step-log", "true",
-                           "--duration-log.disable", "true", "--time-to-teleport", "-1"});
+                           "--duration-log.disable", "true", "--time-to-teleport", step_text(def.time_to_teleport)});
   if (def.log_file.empty())
     args.insert(args.end(), {"--no-warnings", "true"});
   else
@@ -97,8 +101,12 @@ std::unique_ptr<SumoBridge> SumoBridge::open(const SumoConnectionDef& def) {
   switch (def.mode) {
     case SumoConnectionDef::Mode::Remote:
       return connectLibtraci(def.host, def.port);
-    case SumoConnectionDef::Mode::Gui:
-      return startLibtraci(commandLine(def, "sumo-gui"), def.port);
+    case SumoConnectionDef::Mode::Gui: {
+      // Run at once and close the window at the end instead of waiting for the user's start button.
+      std::vector<std::string> args = commandLine(def, "sumo-gui");
+      args.insert(args.end(), {"--start", "true", "--quit-on-end", "true"});
+      return startLibtraci(args, def.port);
+    }
     case SumoConnectionDef::Mode::Embedded:
       break;
   }
@@ -110,7 +118,11 @@ std::unique_ptr<SumoBridge> SumoBridge::open(const SumoConnectionDef& def) {
     return bridge;
   } catch (const SumoError& e) {
     std::string said = oneLine(capture.text());
-    throw SumoError("SUMO could not load the simulation: " + (said.empty() ? std::string(e.what()) : said));
+    if (said.empty()) said = oneLine(e.what());
+    std::string files = "net " + def.net_file;
+    if (!def.route_files.empty()) files += ", routes " + joined(def.route_files);
+    if (!def.additional_files.empty()) files += ", additional " + joined(def.additional_files);
+    throw SumoError("SUMO could not load the simulation (" + files + "): " + said);
   }
 }
 

@@ -32,7 +32,10 @@ struct SumoConnectionDef {
   int seed = 0;
   std::string fcd_output;          // empty: no FCD
   int fcd_precision = 6;           // decimals of positions in FCD (SUMO's default 2 is 1 cm)
-  std::string log_file;            // SUMO's warnings and errors; empty: a temporary file that is removed
+  std::string log_file;            // SUMO's warnings and errors; empty: warnings off
+  // Seconds a SUMO-driven vehicle may wait before SUMO teleports it; -1 (default): never. CAVs stand
+  // still when their policy says so, and a teleported CAV would break the co-simulation.
+  double time_to_teleport = -1;
   std::vector<std::string> extra_args;
 };
 

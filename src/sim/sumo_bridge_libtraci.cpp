@@ -11,13 +11,17 @@ namespace sumo_api = libtraci;
 #include "sim/sumo_bridge_impl.inl"
 
 namespace xpmarl {
+namespace {
+constexpr int kStartRetries = 10;   // about 10 s: enough for sumo-gui to come up, bounded when it cannot
+constexpr int kConnectRetries = 2;  // a server that is already running answers at once
+}  // namespace
 
 void LibtraciBridge::onClosed() {}
 
 std::unique_ptr<SumoBridge> startLibtraci(const std::vector<std::string>& args, int port) {
   std::signal(SIGPIPE, SIG_IGN);
   try {
-    sumo_api::Simulation::start(args, port > 0 ? port : -1);
+    sumo_api::Simulation::start(args, port > 0 ? port : -1, kStartRetries);
   } catch (const std::exception& e) {
     throw SumoError(std::string("could not start '") + args.front() + "': " + e.what());
   }
@@ -30,7 +34,7 @@ std::unique_ptr<SumoBridge> connectLibtraci(const std::string& host, int port) {
   // A server that goes away must surface as an error on the next call, not kill the process with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
   try {
-    sumo_api::Simulation::init(port, 3, host);
+    sumo_api::Simulation::init(port, kConnectRetries, host);
   } catch (const std::exception& e) {
     throw SumoError("could not connect to SUMO at " + host + ":" + std::to_string(port) + ": " + e.what());
   }
