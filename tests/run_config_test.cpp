@@ -133,7 +133,7 @@ TEST(RunConfigTest, EveryOptionWithEqualsValues) {
                                         "--agents=7", "--steps=1", "--seed=2147483647", "--controller=rule",
                                         "--background=0", "--fcd-output=" + d.dir + "/f.xml",
                                         "--metrics-output=" + d.dir + "/m.json", "--sumo-log=" + d.dir + "/l.txt",
-                                        "--sumo-port=65535", "--sumo-host=10.0.0.2", "--vmas-drag=on",
+                                        "--gui", "--sumo-port=65535", "--sumo-host=10.0.0.2", "--vmas-drag=on",
                                         "--cav-type=x"})
                           .config;
   EXPECT_EQ(c.net, d.net);
@@ -146,7 +146,7 @@ TEST(RunConfigTest, EveryOptionWithEqualsValues) {
   EXPECT_EQ(c.fcd_output, d.dir + "/f.xml");
   EXPECT_EQ(c.metrics_output, d.dir + "/m.json");
   EXPECT_EQ(c.sumo_log, d.dir + "/l.txt");
-  EXPECT_FALSE(c.gui);
+  EXPECT_TRUE(c.gui);
   EXPECT_EQ(c.sumo_port, 65535);
   EXPECT_EQ(c.sumo_host, "10.0.0.2");
   EXPECT_TRUE(c.vmas_drag);
@@ -222,7 +222,32 @@ TEST(RunConfigTest, RemoteSumoNeedsNoNet) {
 TEST(RunConfigTest, UnknownController) {
   const NetDir d = netWithDefaultRoutes();
   EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "xp-marl"}),
-            Lines{"--controller 'xp-marl': unknown controller (known: rule)"});
+            Lines{"--controller 'xp-marl': unknown controller (known: rule, m1, m2, m3, m4, m5)"});
+}
+
+TEST(RunConfigTest, ModelControllersNeedAPolicyAndTheRulesNone) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "m1"}),
+            Lines{"--controller m1 needs --policy FILE (or --policy random for untrained networks)"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--policy", "random"}),
+            Lines{"--policy: the rule-based controller uses no policy"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "m2", "--policy", "/nonexistent.pt"}),
+            Lines{"--policy '/nonexistent.pt': No such file or directory"});
+  EXPECT_TRUE(problemsOf({"--net", d.net, "--controller", "m4", "--policy", "random"}).empty());
+}
+
+TEST(RunConfigTest, TimeToTeleportIsPositiveOrNever) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--time-to-teleport", "0"}),
+            Lines{"--time-to-teleport '0': expected seconds > 0, or -1 for never"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--time-to-teleport", "abc"}),
+            Lines{"--time-to-teleport 'abc': expected seconds > 0, or -1 for never"});
+  EXPECT_TRUE(problemsOf({"--net", d.net, "--time-to-teleport", "30"}).empty());
+}
+
+TEST(RunConfigTest, RemoteServerRefusesOutputsItCannotMake) {
+  EXPECT_EQ(problemsOf({"--sumo-port", "9999", "--fcd-output", "/tmp/x.xml"}),
+            Lines{"--fcd-output: not available with --sumo-port (start the server with --fcd-output)"});
 }
 
 TEST(RunConfigTest, EmptyCavTypeRejected) {
@@ -371,7 +396,7 @@ TEST(RunConfigTest, ConfigFileProblems) {
   const std::string types =
       writeFile(d.dir + "/types.json", R"({"agents": 1.5, "gui": "yes", "routes": [1], "steps": {"n": 1}})");
   EXPECT_EQ(problemsOf({"--net", d.net, "--config", types}),
-            (Lines{"--config '" + types + "': setting 'agents' has the wrong type",
+            (Lines{"--config '" + types + "': --agents '1.5': expected an integer > 0",
                    "--config '" + types + "': setting 'gui' has the wrong type",
                    "--config '" + types + "': setting 'routes' has the wrong type",
                    "--config '" + types + "': setting 'steps' has the wrong type"}));
@@ -403,7 +428,7 @@ TEST(RunConfigTest, HelpSkipsValidation) {
 TEST(RunConfigTest, ToJsonHoldsTheMainFields) {
   const NetDir d = netWithDefaultRoutes();
   const RunConfig c = parseCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
-                                        "--background", "3", "--fcd-output", d.dir + "/f.xml", "--sumo-port", "4321",
+                                        "--background", "3", "--fcd-output", d.dir + "/f.xml", "--gui", "--sumo-port", "4321",
                                         "--vmas-drag", "off"})
                           .config;
   const nlohmann::json j = toJson(c);
@@ -418,7 +443,7 @@ TEST(RunConfigTest, ToJsonHoldsTheMainFields) {
   EXPECT_EQ(j.at("fcd_output"), d.dir + "/f.xml");
   EXPECT_EQ(j.at("metrics_output"), "");
   EXPECT_EQ(j.at("sumo_log"), "");
-  EXPECT_EQ(j.at("gui"), false);
+  EXPECT_EQ(j.at("gui"), true);
   EXPECT_EQ(j.at("sumo_port"), 4321);
   EXPECT_EQ(j.at("sumo_host"), "127.0.0.1");
   EXPECT_EQ(j.at("vmas_drag"), false);
@@ -428,7 +453,7 @@ TEST(RunConfigTest, ToJsonHoldsTheMainFields) {
 TEST(RunConfigTest, ToJsonReadsBackAsConfigFile) {
   const NetDir d = netWithDefaultRoutes();
   const RunConfig c = parseCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
-                                        "--background", "3", "--fcd-output", d.dir + "/f.xml", "--sumo-port", "4321",
+                                        "--background", "3", "--fcd-output", d.dir + "/f.xml", "--gui", "--sumo-port", "4321",
                                         "--sumo-host", "h", "--vmas-drag", "off", "--gui", "--cav-type", "k"})
                           .config;
   const std::string file = writeFile(d.dir + "/resolved.json", toJson(c).dump(2));

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -301,10 +300,6 @@ void validate(RunConfig& c, std::vector<std::string>& problems) {
     if (!c.fcd_output.empty()) problems.push_back("--fcd-output: not available with --sumo-port (start the server with --fcd-output)");
     if (!c.sumo_log.empty()) problems.push_back("--sumo-log: not available with --sumo-port (start the server with --error-log)");
   }
-  const char* display = std::getenv("DISPLAY");
-  const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  if (c.gui && (!display || !*display) && (!wayland || !*wayland))
-    problems.push_back("--gui needs a display: DISPLAY is not set (run without --gui, or under X/Xvfb)");
 }
 
 }  // namespace

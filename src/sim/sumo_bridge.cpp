@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -102,6 +103,10 @@ std::unique_ptr<SumoBridge> SumoBridge::open(const SumoConnectionDef& def) {
     case SumoConnectionDef::Mode::Remote:
       return connectLibtraci(def.host, def.port);
     case SumoConnectionDef::Mode::Gui: {
+      const char* display = std::getenv("DISPLAY");
+      const char* wayland = std::getenv("WAYLAND_DISPLAY");
+      if ((!display || !*display) && (!wayland || !*wayland))
+        throw SumoError("--gui needs a display: DISPLAY is not set (run without --gui, or under X/Xvfb)");
       // Run at once and close the window at the end instead of waiting for the user's start button.
       std::vector<std::string> args = commandLine(def, "sumo-gui");
       args.insert(args.end(), {"--start", "true", "--quit-on-end", "true"});
