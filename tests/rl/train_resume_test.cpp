@@ -1,0 +1,100 @@
+// xpmarl-train end to end on a tiny config (4 iterations of 256 env-steps, 2 epochs): an uninterrupted run
+// and a run stopped after 2 iterations and resumed end with bit-identical weights and the same log; bad
+// configs are rejected naming the file and key. Runs the built binary (one SUMO per process).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTrain = XPMARL_BINARY_DIR "/xpmarl-train";
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("xpmarl_train_test_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run(const std::string& args, const fs::path& log) {
+  const std::string cmd = kTrain + " " + args + " > '" + log.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// train.csv without its 4 timing columns (rollout_seconds, update_seconds, seconds, frames_per_second).
+std::vector<std::string> learningColumns(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::size_t cut = line.size();
+    for (int k = 0; k < 4 && cut != std::string::npos; ++k) cut = line.rfind(',', cut - 1);
+    rows.push_back(line.substr(0, cut));
+  }
+  return rows;
+}
+
+fs::path writeConfig(const fs::path& dir, const std::string& text) {
+  fs::create_directories(dir);
+  const fs::path p = dir / "config_in.json";
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path base = freshDir("resume");
+  const fs::path cfg = writeConfig(base, R"({"model": "m1", "seed": 7, "frames_per_iteration": 256,
+    "fragment_steps": 128, "torch_threads": 1, "checkpoint_every": 100,
+    "ppo": {"iterations": 4, "epochs": 2, "minibatch": 128}})");
+  const fs::path a = base / "a", b = base / "b";
+  ASSERT_EQ(run("--config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << read(base / "a.log");
+  ASSERT_EQ(run("--config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
+      << read(base / "b1.log");
+  EXPECT_FALSE(fs::exists(b / "final_policy.pt"));
+  ASSERT_TRUE(fs::exists(b / "last_checkpoint.json"));
+  ASSERT_EQ(run("--resume " + b.string(), base / "b2.log"), 0) << read(base / "b2.log");
+
+  const std::string wa = read(a / "final_policy.pt"), wb = read(b / "final_policy.pt");
+  ASSERT_FALSE(wa.empty());
+  EXPECT_TRUE(wa == wb) << "the resumed run's final weights differ";
+  EXPECT_EQ(read(a / "best_policy.pt"), read(b / "best_policy.pt"));
+  EXPECT_EQ(read(a / "best.json"), read(b / "best.json"));
+  const auto ra = learningColumns(a / "train.csv"), rb = learningColumns(b / "train.csv");
+  EXPECT_EQ(ra.size(), 5u);  // header + 4 iterations
+  EXPECT_EQ(ra, rb);
+  // Starting over in a run directory is refused (it would mix two runs).
+  EXPECT_NE(run("--config " + cfg.string() + " --out " + a.string(), base / "again.log"), 0);
+  EXPECT_NE(read(base / "again.log").find("--resume"), std::string::npos);
+}
+
+TEST(TrainConfig, ProblemsNameTheFileAndEveryKey) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path base = freshDir("badconfig");
+  const fs::path cfg = writeConfig(base, R"({"model": "m9", "fragment_step": 3, "seed": -1,
+    "ppo": {"epochs": "many"}, "frames_per_iteration": 1000})");
+  ASSERT_EQ(run("--config " + cfg.string() + " --out " + (base / "out").string(), base / "log"), 2);
+  const std::string log = read(base / "log");
+  for (const char* needle : {"config_in.json", "'model'", "'fragment_step' is not a known key", "'seed'",
+                             "ppo: 'epochs'", "'frames_per_iteration'"})
+    EXPECT_NE(log.find(needle), std::string::npos) << "missing '" << needle << "' in:\n" << log;
+  EXPECT_FALSE(fs::exists(base / "out" / "train.csv"));
+}
+
+}  // namespace
