@@ -1,11 +1,16 @@
 // xpmarl-train: MAPPO training of the XP-MARL variants M1..M5 on the SUMO co-simulation (SPEC §7).
 //   xpmarl-train --config training/configs/m1.json --out runs/m1 [--threads N] [--stop-after K]
 //   xpmarl-train --resume runs/m1 [--threads N] [--stop-after K]
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
+#include <filesystem>
+#include <thread>
+
 #include "geometry/error.h"
+#include "rollout_server.h"
 #include "train_config.h"
 #include "train_run.h"
 
@@ -14,12 +19,16 @@ namespace {
 constexpr const char* kUsage =
     "usage: xpmarl-train --config FILE --out DIR [--threads N] [--stop-after K]\n"
     "       xpmarl-train --resume DIR [--threads N] [--stop-after K]\n"
+    "       xpmarl-train worker --learner HOST:PORT\n"
     "  --config FILE    training config (training/configs/m1.json ... m5.json)\n"
     "  --out DIR        new run directory (config.json, run.json, train.csv, checkpoints, best_policy.pt)\n"
     "  --resume DIR     continue the run in DIR from its last checkpoint\n"
     "  --threads N      LibTorch threads (default: the config's torch_threads)\n"
     "  --stop-after K   stop once K iterations are done, with a checkpoint (the lr schedule keeps the\n"
-    "                   config's horizon; --resume continues)\n";
+    "                   config's horizon; --resume continues)\n"
+    "  --workers N      rollout worker processes (default: the number of cores); 0: collect in this process\n"
+    "  --listen A:P     the learner's address for workers (default 127.0.0.1:0, a free port); workers on other\n"
+    "                   machines run `xpmarl-train worker --learner A:P`\n";
 
 int parseInt(const std::string& flag, const std::string& v, int min) {
   try {
@@ -37,6 +46,23 @@ int main(int argc, char** argv) {
   std::string config_path, out, resume;
   xpmarl::TrainOptions options;
   options.progress = &std::cout;
+  if (argc >= 2 && std::string(argv[1]) == "worker") {
+    if (argc != 4 || std::string(argv[2]) != "--learner") {
+      std::cerr << "usage: xpmarl-train worker --learner HOST:PORT\n";
+      return 2;
+    }
+    try {
+      return xpmarl::runRolloutWorker(argv[3], std::cerr);
+    } catch (const std::exception& e) {
+      std::cerr << "xpmarl-train worker: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  options.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::error_code self_ec;
+  options.program = std::filesystem::read_symlink("/proc/self/exe", self_ec).string();
+  if (self_ec) options.program = argv[0];
+  if (const char* k = std::getenv("XPMARL_TEST_KILL_WORKER_AFTER")) options.test_kill_worker_after = std::atoi(k);
   for (int i = 0; i < argc; ++i) options.command_line += (i ? " " : "") + std::string(argv[i]);
   try {
     for (int i = 1; i < argc; ++i) {
@@ -50,6 +76,8 @@ int main(int argc, char** argv) {
       else if (a == "--resume") resume = value();
       else if (a == "--threads") options.threads = parseInt(a, value(), 1);
       else if (a == "--stop-after") options.stop_after = parseInt(a, value(), 0);
+      else if (a == "--workers") options.workers = parseInt(a, value(), 0);
+      else if (a == "--listen") options.listen = value();
       else if (a == "--help" || a == "-h") {
         std::cout << kUsage;
         return 0;

@@ -1,5 +1,6 @@
 #include "train_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -19,6 +20,7 @@
 #include "io/atomic_file.h"
 #include "mappo_trainer.h"
 #include "rl/torch_policy.h"
+#include "rollout_server.h"
 
 namespace fs = std::filesystem;
 
@@ -101,7 +103,17 @@ class Run {
  public:
   Run(const TrainConfig& config, const TrainOptions& options)
       : cfg_(config), opt_(options), collector_(config, envDefFor(config)),
-        trainer_(config, collector_.agentCount()) {}
+        trainer_(config, collector_.agentCount()) {
+    if (options.workers > 0 || !options.listen.empty()) {
+      RolloutServerDef d;
+      d.listen = options.listen.empty() ? "127.0.0.1:0" : options.listen;
+      d.workers = options.workers;
+      d.program = options.program;
+      d.scratch_dir = options.out_dir;
+      d.kill_worker_after = options.test_kill_worker_after;
+      server_ = std::make_unique<RolloutServer>(config, d, options.progress);
+    }
+  }
 
   void writeStartFiles() {
     writeFileAtomically(path("config.json"), toJson(cfg_).dump(2) + "\n");
@@ -113,6 +125,8 @@ class Run {
                           {"torch_threads", threads()},
                           {"agents", collector_.agentCount()},
                           {"fragments_per_iteration", cfg_.fragmentsPerIteration()},
+                          {"rollout_workers", opt_.workers},
+                          {"listen", opt_.listen},
                           {"command_line", opt_.command_line},
                           {"started_utc", utcNow()}};
     writeFileAtomically(path("run.json"), run.dump(2) + "\n");
@@ -156,9 +170,13 @@ class Run {
       if (opt_.stop_after >= 0 && k >= opt_.stop_after) break;
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<Fragment> batch;
-      batch.reserve(fragments);
-      for (int f = 0; f < fragments; ++f)
-        batch.push_back(collector_.collect(trainer_.policies(), static_cast<std::uint64_t>(k), k, f));
+      if (server_) {
+        batch = server_->collect(trainer_.policies(), static_cast<std::uint64_t>(k), k);
+      } else {
+        batch.reserve(fragments);
+        for (int f = 0; f < fragments; ++f)
+          batch.push_back(collector_.collect(trainer_.policies(), static_cast<std::uint64_t>(k), k, f));
+      }
       const double rollout_s = seconds(t0);
       const BatchStats st = summarise(batch);
       const bool new_best = st.episodes > 0 && st.mean_reward > best_.reward;
@@ -238,6 +256,7 @@ class Run {
   TrainOptions opt_;
   FragmentCollector collector_;
   MappoTrainer trainer_;
+  std::unique_ptr<RolloutServer> server_;
   Best best_;
 };
 

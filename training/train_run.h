@@ -27,6 +27,13 @@ struct TrainOptions {
   int threads = 0;           // >0 overrides config.torch_threads
   std::string command_line;  // recorded in run.json
   std::ostream* progress = nullptr;
+  // Rollouts: workers > 0 starts that many worker processes (fork/exec of `program worker --learner ...`);
+  // workers == 0 with an empty listen collects in this process; a listen address alone waits for remote
+  // workers. The batch is the same either way (train_config.h).
+  int workers = 0;
+  std::string listen;                 // ADDR:PORT (default 127.0.0.1:0 when workers > 0)
+  std::string program;                // this executable
+  int test_kill_worker_after = -1;    // test hook (XPMARL_TEST_KILL_WORKER_AFTER)
 };
 
 // Starts a new run in options.out_dir (created; must not hold a run already). Returns the iterations done.

@@ -1,0 +1,385 @@
+#include "rollout_server.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <boost/asio.hpp>
+#include <nlohmann/json.hpp>
+
+#include "env/xp_env.h"
+#include "fragment_collector.h"
+#include "geometry/error.h"
+#include "rl/torch_policy.h"
+#include "rollout_protocol.h"
+
+namespace xpmarl {
+namespace {
+
+namespace asio = boost::asio;
+using asio::ip::tcp;
+namespace fs = std::filesystem;
+
+std::pair<std::string, std::string> splitHostPort(const std::string& s, const char* what) {
+  const auto colon = s.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == s.size())
+    throw Error(std::string(what) + ": expected ADDR:PORT, got '" + s + "'");
+  return {s.substr(0, colon), s.substr(colon + 1)};
+}
+
+void closeOnExec(int fd) { ::fcntl(fd, F_SETFD, ::fcntl(fd, F_GETFD) | FD_CLOEXEC); }
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in && !in.eof()) throw Error("cannot read '" + path + "'");
+  return ss.str();
+}
+
+struct Connection {
+  explicit Connection(tcp::socket s) : socket(std::move(s)) {}
+  tcp::socket socket;
+  std::array<std::uint8_t, kFrameHeader> header{};
+  std::string body;
+  std::deque<std::string> out;
+  bool writing = false, open = true, hello = false;
+  std::int64_t sent_version = -1;
+  int task = -1;
+  std::uint32_t pid = 0;
+  std::string peer;
+};
+using ConnPtr = std::shared_ptr<Connection>;
+
+}  // namespace
+
+struct RolloutServer::Impl {
+  TrainConfig config;
+  RolloutServerDef def;
+  std::ostream* log;
+  std::string config_frame;
+  asio::io_context io;
+  tcp::acceptor acceptor{io};
+  asio::steady_timer timer{io};
+  std::vector<ConnPtr> conns;
+  std::set<pid_t> children;
+  int restarts = 0, port = 0;
+  // The iteration being collected.
+  bool active = false, killed = false;
+  std::uint64_t version = 0;
+  int iteration = 0, received = 0, received_total = 0;
+  std::string weights_frame;
+  std::deque<int> pending;
+  std::vector<std::optional<Fragment>> results;
+
+  void say(const std::string& s) {
+    if (log) *log << "rollout: " << s << std::endl;
+  }
+
+  void startAccept() {
+    acceptor.async_accept([this](const boost::system::error_code& ec, tcp::socket s) {
+      if (ec) {
+        if (ec != asio::error::operation_aborted) say("accept failed: " + ec.message());
+        return;
+      }
+      closeOnExec(s.native_handle());
+      s.set_option(tcp::no_delay(true));
+      auto c = std::make_shared<Connection>(std::move(s));
+      boost::system::error_code e2;
+      const auto ep = c->socket.remote_endpoint(e2);
+      c->peer = e2 ? "?" : ep.address().to_string() + ":" + std::to_string(ep.port());
+      conns.push_back(c);
+      readHeader(c);
+      startAccept();
+    });
+  }
+
+  void readHeader(const ConnPtr& c) {
+    asio::async_read(c->socket, asio::buffer(c->header), [this, c](const boost::system::error_code& ec, std::size_t) {
+      if (ec) return close(c, ec == asio::error::eof ? "the peer closed the connection" : ec.message());
+      FrameHeader h;
+      try {
+        h = decodeHeader(c->header.data());
+      } catch (const ProtocolError& e) {
+        return close(c, e.what());
+      }
+      c->body.assign(h.length, '\0');
+      asio::async_read(c->socket, asio::buffer(c->body), [this, c, h](const boost::system::error_code& ec2, std::size_t) {
+        if (ec2) return close(c, "connection lost inside a frame (" + ec2.message() + ")");
+        handle(c, h.type);
+        if (c->open) readHeader(c);
+      });
+    });
+  }
+
+  void handle(const ConnPtr& c, MessageType type) {
+    try {
+      if (type == MessageType::Hello) {
+        if (c->hello) throw ProtocolError("a second hello");
+        c->pid = decodeHello(c->body).pid;
+        c->hello = true;
+        say("worker pid " + std::to_string(c->pid) + " connected from " + c->peer);
+        send(c, config_frame);
+        dispatch(c);
+      } else if (type == MessageType::Fragment) {
+        if (!c->hello) throw ProtocolError("a fragment before the hello");
+        if (c->task < 0) throw ProtocolError("a fragment nobody asked for");
+        Fragment f = decodeFragment(c->body);
+        if (f.policy_version != version || f.iteration != iteration || f.index != c->task)
+          throw ProtocolError("a fragment for version " + std::to_string(f.policy_version) + ", iteration " +
+                              std::to_string(f.iteration) + ", index " + std::to_string(f.index) + "; asked for " +
+                              std::to_string(version) + ", " + std::to_string(iteration) + ", " + std::to_string(c->task));
+        if (f.steps != config.fragment_steps) throw ProtocolError("a fragment of the wrong length");
+        results[c->task] = std::move(f);
+        c->task = -1;
+        ++received;
+        ++received_total;
+        killHook();
+        dispatch(c);
+      } else {
+        throw ProtocolError("unexpected message type " + std::to_string(static_cast<int>(type)) + " from a worker");
+      }
+    } catch (const std::exception& e) {
+      close(c, e.what());
+    }
+    c->body.clear();
+  }
+
+  void send(const ConnPtr& c, const std::string& frame) {
+    c->out.push_back(frame);
+    if (!c->writing) write(c);
+  }
+  void write(const ConnPtr& c) {
+    c->writing = true;
+    asio::async_write(c->socket, asio::buffer(c->out.front()), [this, c](const boost::system::error_code& ec, std::size_t) {
+      if (ec) return close(c, "write failed (" + ec.message() + ")");
+      c->out.pop_front();
+      if (!c->out.empty() && c->open)
+        write(c);
+      else
+        c->writing = false;
+    });
+  }
+
+  void close(const ConnPtr& c, const std::string& reason) {
+    if (!c->open) return;
+    c->open = false;
+    say("closing the connection of " + (c->pid ? "worker pid " + std::to_string(c->pid) : std::string("a peer")) +
+        " (" + c->peer + "): " + reason);
+    if (c->task >= 0 && active && !results[c->task]) {
+      say("fragment " + std::to_string(c->task) + " of iteration " + std::to_string(iteration) +
+          " goes back to the queue (its partial data is dropped)");
+      pending.push_front(c->task);
+    }
+    c->task = -1;
+    boost::system::error_code ignored;
+    c->socket.close(ignored);
+    dispatchAll();
+  }
+
+  void dispatch(const ConnPtr& c) {
+    if (!active || !c->open || !c->hello || c->task >= 0 || pending.empty()) return;
+    if (c->sent_version != static_cast<std::int64_t>(version)) {
+      send(c, weights_frame);
+      c->sent_version = static_cast<std::int64_t>(version);
+    }
+    c->task = pending.front();
+    pending.pop_front();
+    send(c, encodeFrame(MessageType::Task, encodeTask({version, iteration, c->task})));
+  }
+  void dispatchAll() {
+    for (const ConnPtr& c : std::vector<ConnPtr>(conns)) dispatch(c);
+  }
+
+  void spawn() {
+    const std::string learner = "127.0.0.1:" + std::to_string(port);
+    const pid_t pid = ::fork();
+    if (pid < 0) throw Error("cannot start a rollout worker (fork failed)");
+    if (pid == 0) {
+      ::execl(def.program.c_str(), def.program.c_str(), "worker", "--learner", learner.c_str(), (char*)nullptr);
+      ::_exit(127);
+    }
+    children.insert(pid);
+  }
+
+  void reap() {
+    for (pid_t pid : std::set<pid_t>(children)) {
+      int status = 0;
+      if (::waitpid(pid, &status, WNOHANG) != pid) continue;
+      children.erase(pid);
+      std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                            : "exited with status " + std::to_string(WEXITSTATUS(status));
+      say("worker pid " + std::to_string(pid) + " " + how + "; starting a new one");
+      ++restarts;
+      spawn();
+    }
+    conns.erase(std::remove_if(conns.begin(), conns.end(), [](const ConnPtr& c) { return !c->open; }), conns.end());
+  }
+
+  void tick() {
+    timer.expires_after(std::chrono::milliseconds(200));
+    timer.async_wait([this](const boost::system::error_code& ec) {
+      if (ec) return;
+      reap();
+      tick();
+    });
+  }
+
+  void killHook() {
+    if (def.kill_worker_after < 0 || killed || received_total < def.kill_worker_after || children.empty()) return;
+    killed = true;
+    const pid_t victim = *children.begin();
+    say("test hook: killing worker pid " + std::to_string(victim) + " after " + std::to_string(received_total) +
+        " fragments");
+    ::kill(victim, SIGKILL);
+  }
+};
+
+RolloutServer::RolloutServer(const TrainConfig& config, const RolloutServerDef& def, std::ostream* log)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.config = config;
+  m.def = def;
+  m.log = log;
+  m.config_frame = encodeFrame(MessageType::Config, toJson(config).dump());
+  const auto [host, port] = splitHostPort(def.listen, "--listen");
+  tcp::resolver resolver(m.io);
+  boost::system::error_code ec;
+  const auto endpoints = resolver.resolve(host, port, ec);
+  if (ec || endpoints.empty()) throw Error("--listen '" + def.listen + "': " + ec.message());
+  const tcp::endpoint ep = *endpoints.begin();
+  m.acceptor.open(ep.protocol());
+  m.acceptor.set_option(tcp::acceptor::reuse_address(true));
+  m.acceptor.bind(ep, ec);
+  if (ec) throw Error("--listen '" + def.listen + "': cannot bind (" + ec.message() + ")");
+  m.acceptor.listen();
+  closeOnExec(m.acceptor.native_handle());
+  m.port = m.acceptor.local_endpoint().port();
+  m.say("listening on " + ep.address().to_string() + ":" + std::to_string(m.port));
+  m.startAccept();
+  m.tick();
+  for (int i = 0; i < def.workers; ++i) m.spawn();
+}
+
+RolloutServer::~RolloutServer() {
+  Impl& m = *impl_;
+  boost::system::error_code ignored;
+  m.acceptor.close(ignored);
+  for (const ConnPtr& c : m.conns) c->socket.close(ignored);
+  for (pid_t pid : m.children) ::kill(pid, SIGTERM);
+  for (pid_t pid : m.children) ::waitpid(pid, nullptr, 0);
+}
+
+int RolloutServer::port() const { return impl_->port; }
+int RolloutServer::restarts() const { return impl_->restarts; }
+
+std::vector<Fragment> RolloutServer::collect(const PolicySet& policies, std::uint64_t version, int iteration) {
+  Impl& m = *impl_;
+  const std::string path = (fs::path(m.def.scratch_dir) / "weights_for_workers.pt").string();
+  policies.save(path);
+  m.weights_frame = encodeFrame(MessageType::Weights, encodeWeights(version, readBytes(path)));
+  m.version = version;
+  m.iteration = iteration;
+  const int fragments = m.config.fragmentsPerIteration();
+  m.pending.clear();
+  for (int f = 0; f < fragments; ++f) m.pending.push_back(f);
+  m.results.assign(fragments, std::nullopt);
+  m.received = 0;
+  m.active = true;
+  m.dispatchAll();
+  while (m.received < fragments) m.io.run_one();
+  m.active = false;
+  std::vector<Fragment> out;
+  out.reserve(fragments);
+  for (auto& r : m.results) out.push_back(std::move(*r));
+  return out;
+}
+
+int runRolloutWorker(const std::string& learner, std::ostream& log) {
+  const auto [host, port] = splitHostPort(learner, "--learner");
+  asio::io_context io;
+  tcp::socket socket(io);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (;;) {
+    boost::system::error_code ec;
+    tcp::resolver resolver(io);
+    const auto endpoints = resolver.resolve(host, port, ec);
+    if (!ec) asio::connect(socket, endpoints, ec);
+    if (!ec) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      log << "xpmarl-train worker: cannot connect to " << learner << ": " << ec.message() << "\n";
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  socket.set_option(tcp::no_delay(true));
+  const std::string weights_file =
+      (fs::temp_directory_path() / ("xpmarl-worker-" + std::to_string(::getpid()) + ".pt")).string();
+  try {
+    asio::write(socket, asio::buffer(encodeFrame(MessageType::Hello, encodeHello({kProtocolVersion,
+                                                                                   static_cast<std::uint32_t>(::getpid())}))));
+    std::optional<TrainConfig> config;
+    std::unique_ptr<FragmentCollector> collector;
+    std::optional<PolicySet> policy;
+    std::uint64_t version = 0;
+    for (;;) {
+      std::array<std::uint8_t, kFrameHeader> header{};
+      boost::system::error_code ec;
+      asio::read(socket, asio::buffer(header), ec);
+      if (ec == asio::error::eof) return 0;  // the learner is done with us
+      if (ec) throw Error("reading from the learner: " + ec.message());
+      const FrameHeader h = decodeHeader(header.data());
+      std::string body(h.length, '\0');
+      asio::read(socket, asio::buffer(body));
+      if (h.type == MessageType::Config) {
+        nlohmann::json j;
+        try {
+          j = nlohmann::json::parse(body);
+        } catch (const nlohmann::json::exception& e) {
+          throw ProtocolError(std::string("config: not JSON (") + e.what() + ")");
+        }
+        config = trainConfigFromJson(j, "the learner's config");
+        useTorchThreads(1);
+        EnvDef env;
+        env.scenario = loadScenario(config->scenario, XPMARL_SCENARIO_DIR);
+        collector = std::make_unique<FragmentCollector>(*config, env);
+      } else if (h.type == MessageType::Weights) {
+        auto [v, bytes] = decodeWeights(body);
+        {
+          std::ofstream out(weights_file, std::ios::binary | std::ios::trunc);
+          out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+          if (!out) throw Error("cannot write '" + weights_file + "'");
+        }
+        policy.emplace(PolicySet::load(weights_file));
+        fs::remove(weights_file);
+        version = v;
+      } else if (h.type == MessageType::Task) {
+        const Task t = decodeTask(body);
+        if (!collector || !policy || t.version != version)
+          throw ProtocolError("a task for weights version " + std::to_string(t.version) + " this worker does not hold");
+        const Fragment f = collector->collect(*policy, version, t.iteration, t.index);
+        asio::write(socket, asio::buffer(encodeFrame(MessageType::Fragment, encodeFragment(f))));
+      } else {
+        throw ProtocolError("unexpected message type " + std::to_string(static_cast<int>(h.type)) + " from the learner");
+      }
+    }
+  } catch (const std::exception& e) {
+    log << "xpmarl-train worker " << ::getpid() << ": " << e.what() << "\n";
+    fs::remove(weights_file);
+    return 1;
+  }
+}
+
+}  // namespace xpmarl
