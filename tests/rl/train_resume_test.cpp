@@ -64,12 +64,12 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
     "fragment_steps": 128, "torch_threads": 1, "checkpoint_every": 100,
     "ppo": {"iterations": 4, "epochs": 2, "minibatch": 128}})");
   const fs::path a = base / "a", b = base / "b";
-  ASSERT_EQ(run("--config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << read(base / "a.log");
-  ASSERT_EQ(run("--config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
+  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << read(base / "a.log");
+  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
       << read(base / "b1.log");
   EXPECT_FALSE(fs::exists(b / "final_policy.pt"));
   ASSERT_TRUE(fs::exists(b / "last_checkpoint.json"));
-  ASSERT_EQ(run("--resume " + b.string(), base / "b2.log"), 0) << read(base / "b2.log");
+  ASSERT_EQ(run("--workers 0 --resume " + b.string(), base / "b2.log"), 0) << read(base / "b2.log");
 
   const std::string wa = read(a / "final_policy.pt"), wb = read(b / "final_policy.pt");
   ASSERT_FALSE(wa.empty());
