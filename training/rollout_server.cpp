@@ -76,6 +76,7 @@ struct RolloutServer::Impl {
   std::vector<ConnPtr> conns;
   std::set<pid_t> children;
   int restarts = 0, port = 0;
+  int restarts_without_progress = 0;  // worker deaths since the last fragment arrived
   // The iteration being collected.
   bool active = false, killed = false;
   std::uint64_t version = 0;
@@ -146,6 +147,7 @@ struct RolloutServer::Impl {
         c->task = -1;
         ++received;
         ++received_total;
+        restarts_without_progress = 0;
         killHook();
         dispatch(c);
       } else {
@@ -223,6 +225,7 @@ struct RolloutServer::Impl {
                                             : "exited with status " + std::to_string(WEXITSTATUS(status));
       say("worker pid " + std::to_string(pid) + " " + how + "; starting a new one");
       ++restarts;
+      ++restarts_without_progress;
       spawn();
     }
     conns.erase(std::remove_if(conns.begin(), conns.end(), [](const ConnPtr& c) { return !c->open; }), conns.end());
@@ -299,7 +302,12 @@ std::vector<Fragment> RolloutServer::collect(const PolicySet& policies, std::uin
   m.received = 0;
   m.active = true;
   m.dispatchAll();
-  while (m.received < fragments) m.io.run_one();
+  while (m.received < fragments) {
+    m.io.run_one();
+    if (m.restarts_without_progress > 3 * std::max(1, m.def.workers) + 2)
+      throw Error("rollout workers keep dying without delivering a fragment (" +
+                  std::to_string(m.restarts_without_progress) + " restarts); see their messages above");
+  }
   m.active = false;
   std::vector<Fragment> out;
   out.reserve(fragments);

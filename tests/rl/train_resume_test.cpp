@@ -82,6 +82,7 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
   // Starting over in a run directory is refused (it would mix two runs).
   EXPECT_NE(run("--config " + cfg.string() + " --out " + a.string(), base / "again.log"), 0);
   EXPECT_NE(read(base / "again.log").find("--resume"), std::string::npos);
+  if (!HasFailure()) fs::remove_all(base);
 }
 
 TEST(TrainConfig, ProblemsNameTheFileAndEveryKey) {
@@ -95,6 +96,7 @@ TEST(TrainConfig, ProblemsNameTheFileAndEveryKey) {
                              "ppo: 'epochs'", "'frames_per_iteration'"})
     EXPECT_NE(log.find(needle), std::string::npos) << "missing '" << needle << "' in:\n" << log;
   EXPECT_FALSE(fs::exists(base / "out" / "train.csv"));
+  if (!HasFailure()) fs::remove_all(base);
 }
 
 }  // namespace

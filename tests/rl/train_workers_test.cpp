@@ -64,6 +64,7 @@ TEST(TrainWorkers, AWorkerKilledMidIterationIsReplacedAndTheRunMatchesInProcessC
   const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b) << "worker collection changed the weights";
+  if (!HasFailure()) fs::remove_all(d);
 }
 
 int freePort() {
@@ -143,6 +144,7 @@ TEST(TrainWorkers, BadFramesCloseOnlyThatConnection) {
     EXPECT_NE(log.find(reason), std::string::npos) << "no '" << reason << "' in:\n" << log;
   EXPECT_NE(log.find("iter 3/3"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(d / "run" / "final_policy.pt"));
+  if (!HasFailure()) fs::remove_all(d);
 }
 
 }  // namespace
