@@ -45,13 +45,21 @@ Measured bareSumo(const std::string& dir, int vehicles, int steps) {
   def.additional_files = {dir + "/cpm_vtypes.add.xml"};
   auto sumo = xpmarl::SumoBridge::open(def);
   std::vector<std::string> routes = sumo->routeIds();
-  for (int i = 0; i < vehicles; ++i)
-    sumo->addVehicle("bg" + std::to_string(i), routes[i % routes.size()], "cpm_lab", "random_free", 0.0);
+  int serial = 0;
+  auto add = [&] {
+    sumo->addVehicle("bg" + std::to_string(serial), routes[serial % routes.size()], "cpm_lab", "random_free", 0.0);
+    ++serial;
+  };
+  for (int i = 0; i < vehicles; ++i) add();
   auto t0 = std::chrono::steady_clock::now();
-  for (int t = 0; t < steps; ++t) sumo->step();
+  for (int t = 0; t < steps; ++t) {
+    sumo->step();
+    // Keep the count: a vehicle at the end of its one-lap route is replaced at once.
+    for (std::size_t k = sumo->arrivedIds().size(); k > 0; --k) add();
+  }
   double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sumo->close();
-  return {"bare SUMO, SUMO-driven vehicles on the loops", vehicles, steps, s};
+  return {"bare SUMO, 15 SUMO-driven vehicles on the loops", vehicles, steps, s};
 }
 
 }  // namespace
