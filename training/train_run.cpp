@@ -153,6 +153,14 @@ class Run {
       if (std::stoll(line.substr(0, line.find(','))) < trainer_.iteration()) kept += line + "\n";
     }
     writeFileAtomically(path("train.csv"), kept);
+    // Record the resume (a different thread count can change the arithmetic from here on).
+    nlohmann::json run = fs::exists(path("run.json")) ? readJson(path("run.json")) : nlohmann::json::object();
+    run["resumes"].push_back({{"iteration", trainer_.iteration()},
+                              {"torch_threads", threads()},
+                              {"rollout_workers", opt_.workers},
+                              {"command_line", opt_.command_line},
+                              {"resumed_utc", utcNow()}});
+    writeFileAtomically(path("run.json"), run.dump(2) + "\n");
     if (opt_.progress)
       *opt_.progress << "resuming '" << opt_.out_dir << "' at iteration " << trainer_.iteration() << " (best "
                      << best_.reward << " at iteration " << best_.iteration << ")\n";
