@@ -1,6 +1,7 @@
 // End-to-end runs of the xpmarl-sumo program on the real CPM network: outputs, determinism, config files.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -103,6 +104,31 @@ TEST(XpmarlSumoRun, ResolvedConfigInTheMetricsReplaysTheRun) {
 
 TEST(XpmarlSumoRun, TooManyAgentsForTheMapIsAnErrorNotAHang) {
   EXPECT_EQ(run("--net " + kNet + " --agents 400 --steps 10"), 2);
+}
+
+}  // namespace
+
+namespace {
+
+// The TraCI path: a SUMO server started by hand, xpmarl-sumo connected to it with --sumo-port.
+TEST(XpmarlSumoRun, RunsAgainstARunningSumoServerOverTraci) {
+  const int port = 20000 + static_cast<int>(getpid() % 20000);
+  const std::string dir = XPMARL_SOURCE_DIR "/sumo_net/";
+  const std::string log = scratch("server.log");
+  // timeout: the server never outlives the test, even if no client ever connects.
+  const std::string server = "timeout 120 sumo --net-file " + dir + "cpm.net.xml --route-files " + dir +
+                             "cpm_loops.rou.xml --additional-files " + dir +
+                             "cpm_vtypes.add.xml --step-length 0.05 --no-step-log true --remote-port " +
+                             std::to_string(port) + " > " + log + " 2>&1 &";
+  ASSERT_EQ(std::system(server.c_str()), 0);
+  const std::string metrics = scratch("remote.json");
+  EXPECT_EQ(run("--sumo-port " + std::to_string(port) + " --net " + kNet + " --agents 4 --steps 100 --metrics-output " +
+                metrics),
+            0)
+      << slurp(log);
+  nlohmann::json j = nlohmann::json::parse(slurp(metrics));
+  EXPECT_EQ(j["steps"], 100);
+  EXPECT_EQ(j["agents"], 4);
 }
 
 }  // namespace
