@@ -41,7 +41,10 @@ std::vector<CavCommand> RuleBasedController::act(const CoSimulation& world) {
     const Polyline& line = path.center_world;
     double target_s = line.arcLength(line.closest(s.pose.position_world)) + def_.lookahead;
     if (path.is_loop && target_s > line.length()) target_s -= line.length();
-    const Vec2 target = toEgo(line.pointAt(target_s), s.pose.position_world, s.pose.yaw);
+    // Pure pursuit from the rear axle (the bicycle's centre of rotation), so curves are not cut.
+    const Vec2 heading(std::cos(s.pose.yaw), std::sin(s.pose.yaw));
+    const Vec2 rear = s.pose.position_world - vehicle.lr * heading;
+    const Vec2 target = toEgo(line.pointAt(target_s), rear, s.pose.yaw);
     const double alpha = std::atan2(target.y(), target.x());
     const double wheelbase = vehicle.lf + vehicle.lr;
     const double steering = std::atan(2.0 * wheelbase * std::sin(alpha) / std::max(target.norm(), 1e-3));
