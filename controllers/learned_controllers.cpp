@@ -27,18 +27,6 @@ PolicySet loadOrCreate(const LearnedControllerDef& def) {
   return set;
 }
 
-// The env's neighbour indices (agents first, then background vehicles) as agent indices; background
-// vehicles and empty slots give -1 (zero action slots).
-std::vector<ObservedNeighbours> agentNeighbours(const EnvStep& s, int n_agents) {
-  std::vector<ObservedNeighbours> out(s.neighbours.size());
-  for (std::size_t i = 0; i < s.neighbours.size(); ++i)
-    for (int k = 0; k < 2; ++k) {
-      const int j = s.neighbours[i][k];
-      out[i].agent[k] = j >= 0 && j < n_agents ? j : -1;
-    }
-  return out;
-}
-
 }  // namespace
 
 ModelVariant parseModelVariant(const std::string& name) {
@@ -93,7 +81,7 @@ std::vector<CavCommand> LearnedController::act(const XpEnv& env) {
   } else {
     ObservationBatch base = ObservationBatch::Zero(n, kXpObservationSize);
     base.leftCols(kObservationSize) = s.observations;
-    const std::vector<ObservedNeighbours> neighbours = agentNeighbours(s, n);
+    const std::vector<ObservedNeighbours> neighbours = agentNeighbours(s.neighbours, n);
     if (def_.variant == ModelVariant::M3) {
       r = actWithOpponentModeling(base, neighbours, *decision_);
     } else {

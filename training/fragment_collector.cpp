@@ -74,16 +74,6 @@ struct Choice {
   std::vector<float> decision_z, priority_z;
 };
 
-std::vector<ObservedNeighbours> agentNeighbours(const EnvStep& s, int n) {
-  std::vector<ObservedNeighbours> out(s.neighbours.size());
-  for (std::size_t i = 0; i < s.neighbours.size(); ++i)
-    for (int k = 0; k < 2; ++k) {
-      const int j = s.neighbours[i][k];
-      out[i].agent[k] = j >= 0 && j < n ? j : -1;
-    }
-  return out;
-}
-
 void append(std::vector<float>& dst, const ObservationBatch& m) {
   for (long r = 0; r < m.rows(); ++r)
     for (long c = 0; c < m.cols(); ++c) dst.push_back(static_cast<float>(m(r, c)));
@@ -118,7 +108,7 @@ struct FragmentCollector::Impl {
     } else {
       ObservationBatch base = ObservationBatch::Zero(n, kXpObservationSize);
       base.leftCols(kObservationSize) = s.observations;
-      const std::vector<ObservedNeighbours> nb = agentNeighbours(s, n);
+      const std::vector<ObservedNeighbours> nb = agentNeighbours(s.neighbours, n);
       if (v == TrainVariant::M3) {
         r = actWithOpponentModeling(base, nb, *smp.decision);
       } else {
