@@ -19,6 +19,8 @@ file(GLOB XPMARL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER XPMARL_SOURCES EXCLUDE REGEX "/src/rl/")
 add_library(xpmarl STATIC ${XPMARL_SOURCES})
 target_include_directories(xpmarl PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# The shipped trained policies: xpmarl-sumo's default policy is models/<controller>.pt of this checkout.
+target_compile_definitions(xpmarl PRIVATE XPMARL_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 target_link_libraries(xpmarl PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       SUMO::libsumocpp SUMO::libtracicpp Threads::Threads)
 

@@ -65,7 +65,9 @@ TEST(RunConfigTest, DefaultsWithAValidNet) {
   EXPECT_EQ(c.agents, 15);
   EXPECT_EQ(c.steps, 1200);
   EXPECT_EQ(c.seed, 0u);
-  EXPECT_EQ(c.controller, "rule");
+  // The trained M1 drives by default, from the project's models/ directory.
+  EXPECT_EQ(c.controller, "m1");
+  EXPECT_EQ(c.policy, defaultModelsDir() + "/m1.pt");
   EXPECT_EQ(c.background, 0);
   EXPECT_EQ(c.fcd_output, "");
   EXPECT_EQ(c.metrics_output, "");
@@ -227,9 +229,14 @@ TEST(RunConfigTest, UnknownController) {
 
 TEST(RunConfigTest, ModelControllersNeedAPolicyAndTheRulesNone) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "m1"}),
-            Lines{"--controller m1 needs --policy FILE (or --policy random for untrained networks)"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--policy", "random"}),
+  EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "m1", "--models-dir", d.dir}),
+            Lines{"--controller m1: no trained policy '" + d.dir +
+                  "/m1.pt'; give --policy FILE (or --policy random for untrained networks)"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--models-dir", "/nonexistent"}),
+            Lines{"--controller m1: no trained policy '/nonexistent/m1.pt'; give --policy FILE (or --policy random for "
+                  "untrained networks)"});
+  EXPECT_EQ(parseCommandLine({"--net", d.net, "--controller", "m2"}).config.policy, defaultModelsDir() + "/m2.pt");
+  EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "rule", "--policy", "random"}),
             Lines{"--policy: the rule-based controller uses no policy"});
   EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "m2", "--policy", "/nonexistent.pt"}),
             Lines{"--policy '/nonexistent.pt': No such file or directory"});
@@ -418,7 +425,7 @@ TEST(RunConfigTest, HelpSkipsValidation) {
   }
   const std::string text = usage();
   for (const char* opt : {"--net FILE", "--routes FILES", "--additional FILES", "--agents N", "--steps N", "--seed N",
-                          "--controller NAME", "--background N", "--fcd-output FILE", "--metrics-output FILE",
+                          "--controller NAME", "--policy FILE|random", "--models-dir DIR", "--background N", "--fcd-output FILE", "--metrics-output FILE",
                           "--sumo-log FILE", "--gui", "--sumo-port PORT", "--sumo-host HOST", "--vmas-drag on|off",
                           "--cav-type TYPE", "--quiet", "--config FILE", "--help"})
     EXPECT_NE(text.find(opt), std::string::npos) << opt;
@@ -438,7 +445,8 @@ TEST(RunConfigTest, ToJsonHoldsTheMainFields) {
   EXPECT_EQ(j.at("agents"), 4);
   EXPECT_EQ(j.at("steps"), 99);
   EXPECT_EQ(j.at("seed"), 17);
-  EXPECT_EQ(j.at("controller"), "rule");
+  EXPECT_EQ(j.at("controller"), "m1");
+  EXPECT_EQ(j.at("policy"), defaultModelsDir() + "/m1.pt");
   EXPECT_EQ(j.at("background"), 3);
   EXPECT_EQ(j.at("fcd_output"), d.dir + "/f.xml");
   EXPECT_EQ(j.at("metrics_output"), "");

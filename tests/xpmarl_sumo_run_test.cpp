@@ -49,12 +49,14 @@ TEST(XpmarlSumoRun, ShortRunWritesMetricsAndFcd) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["steps"], 300);
   EXPECT_EQ(j["agents"], 15);
-  EXPECT_EQ(j["learned_policy"], false);
-  EXPECT_NE(j["controller"].get<std::string>().find("rule-based"), std::string::npos);
+  // The default controller is the trained M1 shipped in models/.
+  EXPECT_EQ(j["learned_policy"], true);
+  EXPECT_NE(j["controller"].get<std::string>().find("XP-MARL"), std::string::npos) << j["controller"];
+  EXPECT_NE(j["controller"].get<std::string>().find("models/m1.pt"), std::string::npos) << j["controller"];
   EXPECT_EQ(j["sumo_version"], "SUMO 1.15.0");
   EXPECT_DOUBLE_EQ(j["collision_rate_total"].get<double>(),
                    j["collision_rate_agent_agent"].get<double>() + j["collision_rate_agent_lane"].get<double>());
-  // The rule-based controller drives: well above standstill, below the 0.82 m/s reference.
+  // M1 drives: well above standstill, below the 0.82 m/s reference.
   EXPECT_GT(j["relative_average_speed"].get<double>(), 50.0);
   EXPECT_LT(j["relative_average_speed"].get<double>(), 100.0);
   // FCD with at least 4 decimals, 15 CAVs in every time step.
@@ -100,6 +102,48 @@ TEST(XpmarlSumoRun, ResolvedConfigInTheMetricsReplaysTheRun) {
   nlohmann::json second = nlohmann::json::parse(slurp(metrics));
   EXPECT_EQ(first["collision_rate_total"], second["collision_rate_total"]);
   EXPECT_EQ(first["relative_average_speed"], second["relative_average_speed"]);
+}
+
+// The numbers in docs/RESULTS.md come from xpmarl-eval; the committed policies must reproduce them run for
+// run through xpmarl-sumo (same scenario, seed and controller). Fails when a model file changes without
+// re-evaluating, or when the simulation changes what the reported runs were.
+TEST(XpmarlSumoRun, ShippedPoliciesReproduceTheReportedResults) {
+  const std::filesystem::path results = XPMARL_SOURCE_DIR "/docs/results";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(results)) {
+    if (entry.path().extension() != ".json") continue;
+    const nlohmann::json report = nlohmann::json::parse(slurp(entry.path().string()));
+    for (const auto& model : report.at("models")) {
+      const std::string spec = model.at("model");
+      const std::size_t colon = spec.find(':');
+      std::string args = "--scenario " + report.at("scenario").get<std::string>() + " --controller " + spec.substr(0, colon);
+      if (colon != std::string::npos) args += " --policy " XPMARL_SOURCE_DIR "/" + spec.substr(colon + 1);
+      for (std::size_t k = 0; k < 2; ++k) {
+        const nlohmann::json& reported = model.at("runs").at(k);
+        const std::string metrics = scratch("reproduce.json");
+        ASSERT_EQ(run(args + " --seed " + std::to_string(reported.at("seed").get<int>()) + " --metrics-output " + metrics), 0)
+            << args;
+        const nlohmann::json j = nlohmann::json::parse(slurp(metrics));
+        EXPECT_EQ(j.at("steps"), reported.at("steps")) << spec;
+        EXPECT_NEAR(j.at("collision_rate_total").get<double>(), reported.at("collision_rate_total").get<double>(), 1e-9)
+            << spec << " seed " << reported.at("seed") << " (" << entry.path().filename() << ")";
+        EXPECT_NEAR(j.at("relative_average_speed").get<double>(), reported.at("relative_average_speed").get<double>(),
+                    1e-9)
+            << spec << " seed " << reported.at("seed") << " (" << entry.path().filename() << ")";
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 6);  // rule, M2 and M1, two runs each
+}
+
+TEST(XpmarlSumoRun, RuleBasedBaselineOnRequest) {
+  const std::string metrics = scratch("rule.json");
+  ASSERT_EQ(run("--net " + kNet + " --steps 200 --controller rule --metrics-output " + metrics), 0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(metrics));
+  EXPECT_EQ(j["learned_policy"], false);
+  EXPECT_NE(j["controller"].get<std::string>().find("rule-based"), std::string::npos);
+  EXPECT_GT(j["relative_average_speed"].get<double>(), 50.0);
 }
 
 TEST(XpmarlSumoRun, TooManyAgentsForTheMapIsAnErrorNotAHang) {

@@ -35,6 +35,8 @@ bool isRegularFile(const std::string& path) {
 
 }  // namespace
 
+std::string defaultModelsDir() { return XPMARL_MODELS_DIR; }
+
 // An input file must exist, be readable and hold something.
 void checkReadableFile(const std::string& what, const std::string& path, std::vector<std::string>& problems) {
   struct stat st{};
@@ -137,8 +139,10 @@ const std::vector<Setting>& settings() {
            if (k == v) return c.controller = v, std::string();
          return "--controller '" + v + "': unknown controller (known: rule, m1, m2, m3, m4, m5)";
        }},
-      {"policy", "FILE|random", "policy file of a model (m1..m5), or random: untrained networks",
+      {"policy", "FILE|random", "policy file of a model (m1..m5), or random: untrained networks; default: the trained <models-dir>/<controller>.pt",
        [](RunConfig& c, const std::string& v) { c.policy = v; return std::string(); }},
+      {"models-dir", "DIR", "where the trained policies are looked up (default: the project's models/)",
+       [](RunConfig& c, const std::string& v) { c.models_dir = v; return std::string(); }},
       {"sequential", nullptr, "XP-MARL: one policy pass per agent in rank order (default: one per dependency level)",
        [](RunConfig& c, const std::string&) { c.sequential = true; return std::string(); }},
       {"noise-reference-layout", nullptr, "M5: the reference code's noise layout, with noise on zero placeholders",
@@ -269,9 +273,16 @@ void validate(RunConfig& c, std::vector<std::string>& problems) {
   const bool remote = c.sumo_port > 0 && !c.gui;
   if (c.controller == "rule" && !c.policy.empty())
     problems.push_back("--policy: the rule-based controller uses no policy");
-  if (c.controller != "rule" && c.policy.empty())
-    problems.push_back("--controller " + c.controller + " needs --policy FILE (or --policy random for untrained networks)");
-  if (!c.policy.empty() && c.policy != "random") checkReadableFile("--policy", c.policy, problems);
+  if (c.controller != "rule" && c.policy.empty()) {
+    const std::string shipped = c.models_dir + "/" + c.controller + ".pt";
+    if (isRegularFile(shipped))
+      c.policy = shipped;
+    else
+      problems.push_back("--controller " + c.controller + ": no trained policy '" + shipped +
+                         "'; give --policy FILE (or --policy random for untrained networks)");
+  } else if (!c.policy.empty() && c.policy != "random") {
+    checkReadableFile("--policy", c.policy, problems);
+  }
   if (!c.obs_output.empty()) checkOutputFile("--obs-output", c.obs_output, problems);
   // With a scenario the files come from it (checked when it is loaded), unless given here.
   if (c.scenario.empty()) {
@@ -396,6 +407,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"seed", c.seed},
                         {"controller", c.controller},
                         {"policy", c.policy},
+                        {"models_dir", c.models_dir},
                         {"obs_output", c.obs_output},
                         {"sequential", c.sequential},
                         {"noise_reference_layout", c.noise_reference_layout},

@@ -17,6 +17,9 @@ struct ConfigError : Error {
   std::vector<std::string> problems;  // one line each
 };
 
+// Where the trained policies of the project live (its models/ directory, fixed at build time).
+std::string defaultModelsDir();
+
 struct RunConfig {
   std::string net;                      // required
   std::vector<std::string> routes;      // default: cpm_loops.rou.xml beside the net
@@ -25,8 +28,10 @@ struct RunConfig {
   int agents = 15;                      // with a scenario: 0 until resolved = the scenario's
   int steps = 1200;                     // with a scenario: 0 until resolved = the scenario's episode length
   std::uint64_t seed = 0;
-  std::string controller = "rule";       // rule, m1, m2, m3, m4, m5
-  std::string policy;                    // m1..m5: a policy file, or "random" (untrained networks)
+  std::string controller = "m1";         // rule (the rule-based baseline), m1, m2, m3, m4, m5
+  std::string policy;                    // m1..m5: a policy file, or "random" (untrained networks);
+                                         // not given: <models_dir>/<controller>.pt, the shipped trained policy
+  std::string models_dir = defaultModelsDir();
   std::string obs_output;                // JSON lines: step, agent, rank, observation
   bool sequential = false;               // one policy pass per agent instead of one per dependency level
   bool noise_reference_layout = false;   // M5: the reference code's noise layout and placeholder noise
