@@ -107,6 +107,21 @@ struct MappoTrainer::Impl {
     return {g.advantages.transpose(0, 1).contiguous(), g.value_targets.transpose(0, 1).contiguous()};
   }
 
+  // What a checkpoint holds: every network, optimiser and generator of the run, by name.
+  CheckpointContents checkpointContents() {
+    CheckpointContents c;
+    c.modules = {{"decision_actor", policies.weights().decision.get()}, {"decision_critic", decision_critic.get()}};
+    c.optimizers = {{"decision", decision_opt.get()}};
+    if (priority_opt) {
+      c.modules.push_back({"priority_actor", policies.weights().priority.get()});
+      c.modules.push_back({"priority_critic", priority_critic.get()});
+      c.optimizers.push_back({"priority", priority_opt.get()});
+    }
+    c.generators = {{"update", &generator}};
+    c.global_generator = true;
+    return c;
+  }
+
   StageStats step(ActorNet& actor, CentralCritic& critic, PpoOptimizer& opt, const ActionBox& box,
                   const StageData& d, const at::Tensor& idx, StageStats& acc) {
     const at::Tensor obs = d.obs.index_select(0, idx);
@@ -210,33 +225,13 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
 }
 
 void MappoTrainer::saveCheckpoint(const std::string& path) const {
-  Impl& m = *impl_;
-  CheckpointContents c;
-  c.modules = {{"decision_actor", m.policies.weights().decision.get()}, {"decision_critic", m.decision_critic.get()}};
-  c.optimizers = {{"decision", m.decision_opt.get()}};
-  if (m.priority_opt) {
-    c.modules.push_back({"priority_actor", m.policies.weights().priority.get()});
-    c.modules.push_back({"priority_critic", m.priority_critic.get()});
-    c.optimizers.push_back({"priority", m.priority_opt.get()});
-  }
-  c.generators = {{"update", &m.generator}};
-  c.global_generator = true;
+  CheckpointContents c = impl_->checkpointContents();
   c.iteration = iteration();
   xpmarl::saveCheckpoint(path, c);
 }
 
 void MappoTrainer::loadCheckpoint(const std::string& path) {
-  Impl& m = *impl_;
-  CheckpointContents c;
-  c.modules = {{"decision_actor", m.policies.weights().decision.get()}, {"decision_critic", m.decision_critic.get()}};
-  c.optimizers = {{"decision", m.decision_opt.get()}};
-  if (m.priority_opt) {
-    c.modules.push_back({"priority_actor", m.policies.weights().priority.get()});
-    c.modules.push_back({"priority_critic", m.priority_critic.get()});
-    c.optimizers.push_back({"priority", m.priority_opt.get()});
-  }
-  c.generators = {{"update", &m.generator}};
-  c.global_generator = true;
+  CheckpointContents c = impl_->checkpointContents();
   xpmarl::loadCheckpoint(path, c);
   if (c.iteration != iteration())
     throw Error("checkpoint '" + path + "': iteration " + std::to_string(c.iteration) +

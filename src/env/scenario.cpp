@@ -1,26 +1,16 @@
 #include "env/scenario.h"
 
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/paths.h"
 #include "io/run_config.h"
 
 namespace xpmarl {
 namespace {
-
-bool isFile(const std::string& path) {
-  struct stat st{};
-  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-std::string directoryOf(const std::string& path) {
-  std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
 
 std::string besides(const std::string& dir, const std::string& file) {
   if (!file.empty() && file[0] == '/') return file;
@@ -30,9 +20,9 @@ std::string besides(const std::string& dir, const std::string& file) {
 }  // namespace
 
 Scenario loadScenario(const std::string& name_or_file, const std::string& scenario_dir) {
-  const std::string file = isFile(name_or_file) ? name_or_file : scenario_dir + "/" + name_or_file + ".json";
+  const std::string file = isRegularFile(name_or_file) ? name_or_file : scenario_dir + "/" + name_or_file + ".json";
   const std::string where = "scenario '" + file + "'";
-  if (!isFile(file)) throw ConfigError({"--scenario '" + name_or_file + "': no such scenario file or name"});
+  if (!isRegularFile(file)) throw ConfigError({"--scenario '" + name_or_file + "': no such scenario file or name"});
   nlohmann::json j;
   try {
     std::ifstream in(file);
