@@ -58,6 +58,7 @@ struct Connection {
   bool writing = false, open = true, hello = false;
   std::int64_t sent_version = -1;
   int task = -1;
+  std::chrono::steady_clock::time_point task_started;
   std::uint32_t pid = 0;
   std::string peer;
 };
@@ -78,7 +79,7 @@ struct RolloutServer::Impl {
   int restarts = 0, port = 0;
   int restarts_without_progress = 0;  // worker deaths since the last fragment arrived
   // The iteration being collected.
-  bool active = false, killed = false;
+  bool active = false, signalled = false;
   std::uint64_t version = 0;
   int iteration = 0, received = 0, received_total = 0;
   std::string weights_frame;
@@ -148,7 +149,7 @@ struct RolloutServer::Impl {
         ++received;
         ++received_total;
         restarts_without_progress = 0;
-        killHook();
+        signalHook();
         dispatch(c);
       } else {
         throw ProtocolError("unexpected message type " + std::to_string(static_cast<int>(type)) + " from a worker");
@@ -198,6 +199,7 @@ struct RolloutServer::Impl {
       c->sent_version = static_cast<std::int64_t>(version);
     }
     c->task = pending.front();
+    c->task_started = std::chrono::steady_clock::now();
     pending.pop_front();
     send(c, encodeFrame(MessageType::Task, encodeTask({version, iteration, c->task})));
   }
@@ -231,22 +233,40 @@ struct RolloutServer::Impl {
     conns.erase(std::remove_if(conns.begin(), conns.end(), [](const ConnPtr& c) { return !c->open; }), conns.end());
   }
 
+  // A connection that has held its task too long is dropped; a worker we started is killed, so reap()
+  // restarts it (a stopped or hung process cannot be trusted to recover by itself).
+  void expireTasks() {
+    if (!active) return;
+    const auto now = std::chrono::steady_clock::now();
+    for (const ConnPtr& c : std::vector<ConnPtr>(conns)) {
+      if (!c->open || c->task < 0) continue;
+      if (std::chrono::duration<double>(now - c->task_started).count() <= def.task_timeout_seconds) continue;
+      const pid_t pid = static_cast<pid_t>(c->pid);
+      std::ostringstream reason;
+      reason << "no fragment within the task timeout of " << def.task_timeout_seconds << " s";
+      close(c, reason.str());
+      if (pid > 0 && children.count(pid)) ::kill(pid, SIGKILL);
+    }
+  }
+
   void tick() {
     timer.expires_after(std::chrono::milliseconds(200));
     timer.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
+      expireTasks();
       reap();
       tick();
     });
   }
 
-  void killHook() {
-    if (def.kill_worker_after < 0 || killed || received_total < def.kill_worker_after || children.empty()) return;
-    killed = true;
+  void signalHook() {
+    if (def.signal_worker_after < 0 || signalled || received_total < def.signal_worker_after || children.empty())
+      return;
+    signalled = true;
     const pid_t victim = *children.begin();
-    say("test hook: killing worker pid " + std::to_string(victim) + " after " + std::to_string(received_total) +
-        " fragments");
-    ::kill(victim, SIGKILL);
+    say("test hook: sending signal " + std::to_string(def.test_signal) + " to worker pid " + std::to_string(victim) +
+        " after " + std::to_string(received_total) + " fragments");
+    ::kill(victim, def.test_signal);
   }
 };
 
@@ -256,6 +276,7 @@ RolloutServer::RolloutServer(const TrainConfig& config, const RolloutServerDef& 
   m.config = config;
   m.def = def;
   m.log = log;
+  if (!(def.task_timeout_seconds > 0)) throw Error("--task-timeout: expected seconds > 0");
   m.config_frame = encodeFrame(MessageType::Config, toJson(config).dump());
   const auto [host, port] = splitHostPort(def.listen, "--listen");
   tcp::resolver resolver(m.io);

@@ -7,7 +7,9 @@
 // task, hands out fragment indices one at a time and keeps a fragment only if its version, iteration and
 // index are the ones that worker was asked for. A connection that sends a malformed, oversized or unexpected
 // frame is closed with a logged reason; a connection that drops takes its task back to the queue (the partial
-// fragment is lost), and a started worker that exits is restarted. Since a fragment is a pure function of the
+// fragment is lost), and a started worker that exits is restarted. A worker that holds a task longer than
+// task_timeout_seconds (hung, stopped, or on a dead link) is treated as dropped: its connection is closed, a
+// started worker is killed (and so restarted), and the task goes back to the queue. Since a fragment is a pure function of the
 // weights and (seed, iteration, index) (train_config.h), the batch is the same whichever worker collects what.
 #include <cstdint>
 #include <iosfwd>
@@ -27,7 +29,9 @@ struct RolloutServerDef {
   int workers = 2;                      // worker processes to start and keep alive (0: only remote ones)
   std::string program;                  // the xpmarl-train executable to start workers from
   std::string scratch_dir;              // where the weights file is written for sending
-  int kill_worker_after = -1;           // test hook: SIGKILL one started worker after this many fragments
+  double task_timeout_seconds = 300;    // > 0; one fragment takes well under a second on this machine
+  int signal_worker_after = -1;         // test hook: signal one started worker after this many fragments
+  int test_signal = 9;                  // test hook: the signal (SIGKILL; SIGSTOP makes a hung worker)
 };
 
 class RolloutServer {

@@ -1,6 +1,8 @@
 // xpmarl-train: MAPPO training of the XP-MARL variants M1..M5 on the SUMO co-simulation (SPEC §7).
 //   xpmarl-train --config training/configs/m1.json --out runs/m1 [--threads N] [--stop-after K]
 //   xpmarl-train --resume runs/m1 [--threads N] [--stop-after K]
+#include <signal.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <iostream>
@@ -28,7 +30,9 @@ constexpr const char* kUsage =
     "                   config's horizon; --resume continues)\n"
     "  --workers N      rollout worker processes (default: the number of cores); 0: collect in this process\n"
     "  --listen A:P     the learner's address for workers (default 127.0.0.1:0, a free port); workers on other\n"
-    "                   machines run `xpmarl-train worker --learner A:P`\n";
+    "                   machines run `xpmarl-train worker --learner A:P`\n"
+    "  --task-timeout S a worker that holds one fragment task longer than S seconds (default 300) is dropped\n"
+    "                   (a started one is killed and restarted) and the task is collected again\n";
 
 int parseInt(const std::string& flag, const std::string& v, int min) {
   try {
@@ -62,7 +66,11 @@ int main(int argc, char** argv) {
   std::error_code self_ec;
   options.program = std::filesystem::read_symlink("/proc/self/exe", self_ec).string();
   if (self_ec) options.program = argv[0];
-  if (const char* k = std::getenv("XPMARL_TEST_KILL_WORKER_AFTER")) options.test_kill_worker_after = std::atoi(k);
+  if (const char* k = std::getenv("XPMARL_TEST_KILL_WORKER_AFTER")) options.test_signal_worker_after = std::atoi(k);
+  if (const char* k = std::getenv("XPMARL_TEST_STOP_WORKER_AFTER")) {
+    options.test_signal_worker_after = std::atoi(k);
+    options.test_signal = SIGSTOP;
+  }
   for (int i = 0; i < argc; ++i) options.command_line += (i ? " " : "") + std::string(argv[i]);
   try {
     for (int i = 1; i < argc; ++i) {
@@ -78,6 +86,7 @@ int main(int argc, char** argv) {
       else if (a == "--stop-after") options.stop_after = parseInt(a, value(), 0);
       else if (a == "--workers") options.workers = parseInt(a, value(), 0);
       else if (a == "--listen") options.listen = value();
+      else if (a == "--task-timeout") options.task_timeout = parseInt(a, value(), 1);
       else if (a == "--help" || a == "-h") {
         std::cout << kUsage;
         return 0;

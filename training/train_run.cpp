@@ -110,7 +110,9 @@ class Run {
       d.workers = options.workers;
       d.program = options.program;
       d.scratch_dir = options.out_dir;
-      d.kill_worker_after = options.test_kill_worker_after;
+      d.task_timeout_seconds = options.task_timeout;
+      d.signal_worker_after = options.test_signal_worker_after;
+      d.test_signal = options.test_signal;
       server_ = std::make_unique<RolloutServer>(config, d, options.progress);
     }
   }

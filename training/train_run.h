@@ -33,7 +33,9 @@ struct TrainOptions {
   int workers = 0;
   std::string listen;                 // ADDR:PORT (default 127.0.0.1:0 when workers > 0)
   std::string program;                // this executable
-  int test_kill_worker_after = -1;    // test hook (XPMARL_TEST_KILL_WORKER_AFTER)
+  double task_timeout = 300;          // seconds a worker may hold one task (--task-timeout)
+  int test_signal_worker_after = -1;  // test hooks: XPMARL_TEST_KILL_WORKER_AFTER (SIGKILL) and
+  int test_signal = 9;                // XPMARL_TEST_STOP_WORKER_AFTER (SIGSTOP: a hung worker)
 };
 
 // Starts a new run in options.out_dir (created; must not hold a run already). Returns the iterations done.

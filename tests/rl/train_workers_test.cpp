@@ -67,6 +67,28 @@ TEST(TrainWorkers, AWorkerKilledMidIterationIsReplacedAndTheRunMatchesInProcessC
   if (!HasFailure()) fs::remove_all(d);
 }
 
+TEST(TrainWorkers, AHungWorkerTimesOutIsReplacedAndTheRunMatchesInProcessCollection) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path d = freshDir("hang");
+  const std::string cfg = (d / "config_in.json").string();
+  ASSERT_EQ(run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log"), 0)
+      << read(d / "local.log");
+  // SIGSTOP: the worker keeps its connection open but never answers.
+  ::setenv("XPMARL_TEST_STOP_WORKER_AFTER", "2", 1);
+  const int rc = run("--workers 2 --task-timeout 3 --config " + cfg + " --out " + (d / "workers").string(),
+                     d / "workers.log");
+  ::unsetenv("XPMARL_TEST_STOP_WORKER_AFTER");
+  const std::string log = read(d / "workers.log");
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("no fragment within the task timeout of 3 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("killed by signal 9; starting a new one"), std::string::npos) << log;
+  EXPECT_NE(log.find("iter 3/3"), std::string::npos) << log;
+  const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "the timed-out worker changed the weights";
+  if (!HasFailure()) fs::remove_all(d);
+}
+
 int freePort() {
   const int s = ::socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in a{};
