@@ -50,8 +50,9 @@ const char* modelVariantName(ModelVariant v) {
 }
 
 LearnedController::LearnedController(const LearnedControllerDef& def) : def_(def), policies_(loadOrCreate(def)) {
-  decision_ = std::make_unique<TorchDecisionPolicy>(policies_, false, def.seed);
-  if (usesPriorityPolicy(def.variant)) priority_ = std::make_unique<TorchPriorityPolicy>(policies_, false, def.seed);
+  decision_ = std::make_unique<TorchDecisionPolicy>(policies_, def.sample_actions, def.seed);
+  if (usesPriorityPolicy(def.variant))
+    priority_ = std::make_unique<TorchPriorityPolicy>(policies_, def.sample_actions, def.seed ^ 0x9e3779b9ULL);
   if (def.variant == ModelVariant::M4) random_priority_ = std::make_unique<RandomPriority>(def.seed);
   if (def.variant == ModelVariant::M5) {
     CommunicationNoiseDef noise;
@@ -62,6 +63,7 @@ LearnedController::LearnedController(const LearnedControllerDef& def) : def_(def
 
 std::string LearnedController::name() const {
   std::string n = modelVariantName(def_.variant);
+  if (def_.sample_actions) n += ", sampled actions";
   if (def_.policy == "random") return n + " with randomly initialised, untrained networks (not a trained policy)";
   return n + " (policy " + def_.policy + ")";
 }

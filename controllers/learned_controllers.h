@@ -29,6 +29,7 @@ struct LearnedControllerDef {
   std::uint64_t seed = 0;
   bool level_batched = true;      // false: one policy pass per agent in rank order (same actions)
   bool noise_reference_layout = false;  // M5: reproduce the reference's noise layout and placeholder noise
+  bool sample_actions = false;    // draw actions and priority scores from the policies (seeded) instead of the mode
 };
 
 class LearnedController final : public Controller {

@@ -19,6 +19,7 @@ std::unique_ptr<xpmarl::Controller> makeController(const xpmarl::RunConfig& conf
   def.policy = config.policy;
   def.seed = config.seed;
   def.level_batched = !config.sequential;
+  def.sample_actions = config.sample_actions;
   def.noise_reference_layout = config.noise_reference_layout;
   return std::make_unique<xpmarl::LearnedController>(def);
 }

@@ -3,7 +3,9 @@
 // recorded steps of a 1,200-step episode, colliding agents re-spawned), seeds 0..runs-1. Per metric, the
 // single largest and smallest run are dropped and the median (and mean) of the rest is reported.
 // usage: xpmarl-eval --model rule --model m1:models/m1.pt [--model m2:models/m2.pt] [--runs 32]
-//                    [--scenario cpm_full] [--background N] [--json FILE] [--markdown FILE]
+//                    [--scenario cpm_full] [--background N] [--sample-actions] [--json FILE] [--markdown FILE]
+// --sample-actions draws the learned models' actions from their distributions (seeded per run) instead of
+// the mode; the reference's evaluation may have sampled (SPEC §7.1), so both are worth reporting.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -26,12 +28,13 @@ struct ModelSpec {
   std::string label() const { return policy.empty() ? controller : controller + ":" + policy; }
 };
 
-std::unique_ptr<xpmarl::Controller> makeController(const ModelSpec& m, std::uint64_t seed) {
+std::unique_ptr<xpmarl::Controller> makeController(const ModelSpec& m, std::uint64_t seed, bool sample) {
   if (m.controller == "rule") return std::make_unique<xpmarl::RuleBasedController>();
   xpmarl::LearnedControllerDef def;
   def.variant = xpmarl::parseModelVariant(m.controller);
   def.policy = m.policy;
   def.seed = seed;
+  def.sample_actions = sample;
   return std::make_unique<xpmarl::LearnedController>(def);
 }
 
@@ -50,11 +53,25 @@ Stat trimmed(std::vector<double> v) {
   return s;
 }
 
+// A non-negative integer option value, or an Error naming the option.
+int count(const std::string& option, const std::string& v) {
+  std::size_t used = 0;
+  long x = -1;
+  try {
+    x = std::stol(v, &used);
+  } catch (const std::exception&) {
+  }
+  if (used != v.size() || x < 0 || x > 1'000'000)
+    throw xpmarl::Error("option '" + option + "': expected an integer >= 0, got '" + v + "'");
+  return static_cast<int>(x);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<ModelSpec> models;
   int runs = 32, background = 0;
+  bool sample = false;
   std::string scenario = "cpm_full", json_out, md_out;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -68,9 +85,11 @@ int main(int argc, char** argv) {
         const std::size_t colon = v.find(':');
         models.push_back({v.substr(0, colon), colon == std::string::npos ? "" : v.substr(colon + 1)});
       } else if (a == "--runs") {
-        runs = std::stoi(value());
+        runs = count(a, value());
       } else if (a == "--background") {
-        background = std::stoi(value());
+        background = count(a, value());
+      } else if (a == "--sample-actions") {
+        sample = true;
       } else if (a == "--scenario") {
         scenario = value();
       } else if (a == "--json") {
@@ -92,6 +111,7 @@ int main(int argc, char** argv) {
                                         "collision_rate_total", "relative_average_speed",
                                         "centerline_deviation", "collision_rate_agent_vehicle"};
     nlohmann::json report{{"scenario", scenario}, {"runs", runs}, {"background", background},
+                          {"sample_actions", sample},
                           {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
                           {"models", nlohmann::json::array()}};
     for (const ModelSpec& m : models) {
@@ -108,8 +128,9 @@ int main(int argc, char** argv) {
         c.background = background;
         c.controller = m.controller;
         c.policy = m.policy;
+        c.sample_actions = sample && m.controller != "rule";
         c.progress = false;
-        auto controller = makeController(m, c.seed);
+        auto controller = makeController(m, c.seed, sample);
         name = controller->name();
         learned = controller->isLearned();
         const nlohmann::json r = xpmarl::toJson(xpmarl::runSession(c, *controller, nullptr));

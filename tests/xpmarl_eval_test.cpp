@@ -40,6 +40,8 @@ TEST(XpmarlEval, BadArgumentsExitWithTwo) {
   EXPECT_EQ(run("--model m1 --runs 3"), 2);      // a model without a policy
   EXPECT_EQ(run("--model rule --runs 2"), 2);    // too few runs to drop max and min
   EXPECT_EQ(run("--model rule --bogus"), 2);
+  EXPECT_EQ(run("--model rule --runs x"), 2);   // not a number
+  EXPECT_EQ(run("--model rule --background -1"), 2);
 }
 
 }  // namespace

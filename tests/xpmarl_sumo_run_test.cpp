@@ -118,6 +118,7 @@ TEST(XpmarlSumoRun, ShippedPoliciesReproduceTheReportedResults) {
       const std::size_t colon = spec.find(':');
       std::string args = "--scenario " + report.at("scenario").get<std::string>() + " --controller " + spec.substr(0, colon);
       if (colon != std::string::npos) args += " --policy " XPMARL_SOURCE_DIR "/" + spec.substr(colon + 1);
+      if (report.value("sample_actions", false) && colon != std::string::npos) args += " --sample-actions";
       for (std::size_t k = 0; k < 2; ++k) {
         const nlohmann::json& reported = model.at("runs").at(k);
         const std::string metrics = scratch("reproduce.json");
@@ -135,6 +136,22 @@ TEST(XpmarlSumoRun, ShippedPoliciesReproduceTheReportedResults) {
     }
   }
   EXPECT_GE(checked, 6);  // rule, M2 and M1, two runs each
+}
+
+TEST(XpmarlSumoRun, SampledActionsAreSeededAndDifferFromTheMode) {
+  const std::string a = scratch("sample_a.xml"), b = scratch("sample_b.xml"), c = scratch("sample_c.xml"),
+                    mode = scratch("sample_mode.xml");
+  const std::string common = "--scenario cpm_intersection --steps 100 --controller m2 --policy " XPMARL_SOURCE_DIR
+                             "/models/m2.pt --fcd-output ";
+  ASSERT_EQ(run(common + a + " --sample-actions --seed 1"), 0);
+  ASSERT_EQ(run(common + b + " --sample-actions --seed 1"), 0);
+  ASSERT_EQ(run(common + c + " --sample-actions --seed 2"), 0);
+  ASSERT_EQ(run(common + mode + " --seed 1"), 0);
+  ASSERT_FALSE(fcdBody(a).empty());
+  EXPECT_EQ(fcdBody(a), fcdBody(b));
+  EXPECT_NE(fcdBody(a), fcdBody(c));
+  EXPECT_NE(fcdBody(a), fcdBody(mode));
+  EXPECT_EQ(run("--net " + kNet + " --controller rule --sample-actions"), 2);
 }
 
 TEST(XpmarlSumoRun, RuleBasedBaselineOnRequest) {

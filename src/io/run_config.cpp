@@ -137,6 +137,8 @@ const std::vector<Setting>& settings() {
        [](RunConfig& c, const std::string& v) { c.models_dir = v; return std::string(); }},
       {"sequential", nullptr, "XP-MARL: one policy pass per agent in rank order (default: one per dependency level)",
        [](RunConfig& c, const std::string&) { c.sequential = true; return std::string(); }},
+      {"sample-actions", nullptr, "m1..m5: sample actions and priority scores (seeded by --seed) instead of the mode",
+       [](RunConfig& c, const std::string&) { c.sample_actions = true; return std::string(); }},
       {"noise-reference-layout", nullptr, "M5: the reference code's noise layout, with noise on zero placeholders",
        [](RunConfig& c, const std::string&) { c.noise_reference_layout = true; return std::string(); }},
       {"obs-output", "FILE", "per-step observations of every agent as JSON lines",
@@ -253,6 +255,7 @@ void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std
       if (name == "gui") config.gui = false;
       if (name == "quiet") config.progress = true;
       if (name == "sequential") config.sequential = false;
+      if (name == "sample-actions") config.sample_actions = false;
       if (name == "noise-reference-layout") config.noise_reference_layout = false;
       continue;
     }
@@ -265,6 +268,8 @@ void validate(RunConfig& c, std::vector<std::string>& problems) {
   const bool remote = c.sumo_port > 0 && !c.gui;
   if (c.controller == "rule" && !c.policy.empty())
     problems.push_back("--policy: the rule-based controller uses no policy");
+  if (c.controller == "rule" && c.sample_actions)
+    problems.push_back("--sample-actions: the rule-based controller has no action distribution");
   if (c.controller != "rule" && c.policy.empty()) {
     const std::string shipped = c.models_dir + "/" + c.controller + ".pt";
     if (isRegularFile(shipped))
@@ -402,6 +407,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"models_dir", c.models_dir},
                         {"obs_output", c.obs_output},
                         {"sequential", c.sequential},
+                        {"sample_actions", c.sample_actions},
                         {"noise_reference_layout", c.noise_reference_layout},
                         {"background", c.background},
                         {"fcd_output", c.fcd_output},

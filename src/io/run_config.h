@@ -34,6 +34,7 @@ struct RunConfig {
   std::string models_dir = defaultModelsDir();
   std::string obs_output;                // JSON lines: step, agent, rank, observation
   bool sequential = false;               // one policy pass per agent instead of one per dependency level
+  bool sample_actions = false;           // m1..m5: sample actions/scores (seeded) instead of the mode
   bool noise_reference_layout = false;   // M5: the reference code's noise layout and placeholder noise
   int background = 0;
   std::string fcd_output;
