@@ -1,6 +1,8 @@
 #include "mappo_trainer.h"
 
 #include <chrono>
+#include <exception>
+#include <thread>
 
 #include <ATen/ATen.h>
 #include <torch/types.h>
@@ -49,6 +51,45 @@ at::Tensor flags(const std::vector<Fragment>& batch, std::vector<std::uint8_t> F
   return t;
 }
 
+// Runs a() and b(): side by side (b on a second thread with `intra` LibTorch threads) or one after the other.
+template <class A, class B>
+void runStages(bool side_by_side, int intra, A&& a, B&& b) {
+  if (!side_by_side) {
+    a();
+    b();
+    return;
+  }
+  std::exception_ptr failure;
+  std::thread second([&] {
+    try {
+      at::set_num_threads(intra);
+      b();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  try {
+    a();
+  } catch (...) {
+    second.join();
+    throw;
+  }
+  second.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// Sets LibTorch's intra-op thread count of the calling thread for a scope.
+class IntraOpThreads {
+ public:
+  IntraOpThreads(int during, int after) : after_(after) { at::set_num_threads(during); }
+  ~IntraOpThreads() { at::set_num_threads(after_); }
+  IntraOpThreads(const IntraOpThreads&) = delete;
+  IntraOpThreads& operator=(const IntraOpThreads&) = delete;
+
+ private:
+  int after_;
+};
+
 // One stage's data for the update, flattened over (fragment, step): [N, agents, ...].
 struct StageData {
   at::Tensor obs, z, logp_old, advantages, value_targets;
@@ -58,15 +99,16 @@ struct StageData {
 
 struct MappoTrainer::Impl {
   TrainConfig config;
-  int n_agents;
+  int n_agents, threads;
   PolicySet policies;
   CentralCritic decision_critic{nullptr}, priority_critic{nullptr};
   std::unique_ptr<PpoOptimizer> decision_opt, priority_opt;
   at::Generator generator;  // minibatch order and entropy samples
 
-  Impl(const TrainConfig& c, int n)
+  Impl(const TrainConfig& c, int n, int t)
       : config(c),
         n_agents(n),
+        threads(t),
         policies(PolicySet::random(c.usesActionSlots() ? 36 : 32, c.hasPriorityActor(), c.seed)) {
     // Networks in a fixed order from the run seed: decision actor, priority actor, decision critic,
     // priority critic (the PolicySet's own actors are replaced so the config's network settings apply).
@@ -123,12 +165,12 @@ struct MappoTrainer::Impl {
   }
 
   StageStats step(ActorNet& actor, CentralCritic& critic, PpoOptimizer& opt, const ActionBox& box,
-                  const StageData& d, const at::Tensor& idx, StageStats& acc) {
+                  const StageData& d, const at::Tensor& idx, const at::Tensor& entropy_noise, StageStats& acc) {
     const at::Tensor obs = d.obs.index_select(0, idx);
     const NormalParams p = actor->forward(obs);
     const TanhNormal dist(p.loc, p.scale, box);
     const at::Tensor logp = dist.logProbOfLatent(d.z.index_select(0, idx));
-    const at::Tensor entropy = dist.entropyEstimate(generator);
+    const at::Tensor entropy = dist.entropyEstimateFromNoise(entropy_noise);
     const at::Tensor values = critic->forward(obs);
     const PpoLossTerms terms = ppoLoss(logp, d.logp_old.index_select(0, idx), d.advantages.index_select(0, idx),
                                        entropy, values, d.value_targets.index_select(0, idx), config.ppo);
@@ -140,8 +182,10 @@ struct MappoTrainer::Impl {
   }
 };
 
-MappoTrainer::MappoTrainer(const TrainConfig& config, int n_agents)
-    : impl_(std::make_unique<Impl>(config, n_agents)) {}
+MappoTrainer::MappoTrainer(const TrainConfig& config, int n_agents, int threads)
+    : impl_(std::make_unique<Impl>(config, n_agents, threads)) {
+  if (threads < 1) throw Error("training: need at least 1 LibTorch thread");
+}
 MappoTrainer::~MappoTrainer() = default;
 
 PolicySet& MappoTrainer::policies() { return impl_->policies; }
@@ -186,31 +230,47 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
     d.value_targets = vt.reshape({N, n});
     return d;
   };
-  StageData dec = prepare(w.decision, m.decision_critic, w.decision_box, stack(batch, &Fragment::decision_obs, {F, L, n, W}),
-                          stack(batch, &Fragment::decision_z, {F, L, n, 2}),
-                          stack(batch, &Fragment::bootstrap_decision_obs, {boots, n, W}));
-  StageData pri;
   const bool prio = m.config.hasPriorityActor();
-  if (prio) {
-    pri = prepare(w.priority, m.priority_critic, w.priority_box,
-                  stack(batch, &Fragment::priority_obs, {F, L, n, kPriorityWidth}),
-                  stack(batch, &Fragment::priority_z, {F, L, n, 1}),
-                  stack(batch, &Fragment::bootstrap_priority_obs, {boots, n, kPriorityWidth}));
-    if (m.config.reference_shared_advantage) {
-      dec.advantages = pri.advantages;
-      dec.value_targets = pri.value_targets;
-    }
+  const bool side_by_side = prio && m.threads >= 2;
+  const int intra = side_by_side ? m.threads / 2 : m.threads;
+  IntraOpThreads scope(intra, m.threads);
+  StageData dec, pri;
+  runStages(
+      side_by_side, intra,
+      [&] {
+        dec = prepare(w.decision, m.decision_critic, w.decision_box, stack(batch, &Fragment::decision_obs, {F, L, n, W}),
+                      stack(batch, &Fragment::decision_z, {F, L, n, 2}),
+                      stack(batch, &Fragment::bootstrap_decision_obs, {boots, n, W}));
+      },
+      [&] {
+        if (!prio) return;
+        pri = prepare(w.priority, m.priority_critic, w.priority_box,
+                      stack(batch, &Fragment::priority_obs, {F, L, n, kPriorityWidth}),
+                      stack(batch, &Fragment::priority_z, {F, L, n, 1}),
+                      stack(batch, &Fragment::bootstrap_priority_obs, {boots, n, kPriorityWidth}));
+      });
+  if (prio && m.config.reference_shared_advantage) {
+    dec.advantages = pri.advantages;
+    dec.value_targets = pri.value_targets;
   }
 
   UpdateStats stats;
   const int64_t mb = m.config.ppo.minibatch;
   int64_t steps = 0;
+  const at::TensorOptions noise_options = at::TensorOptions().dtype(at::kFloat);
   for (int e = 0; e < m.config.ppo.epochs; ++e) {
     const at::Tensor perm = at::randperm(N, m.generator, at::TensorOptions().dtype(at::kLong));
     for (int64_t s = 0; s + mb <= N; s += mb) {
       const at::Tensor idx = perm.narrow(0, s, mb);
-      m.step(w.decision, m.decision_critic, *m.decision_opt, w.decision_box, dec, idx, stats.decision);
-      if (prio) m.step(w.priority, m.priority_critic, *m.priority_opt, w.priority_box, pri, idx, stats.priority);
+      // The entropy samples, in the order a sequential update draws them: decision, then priority.
+      const at::Tensor dec_noise = at::randn({mb, n, 2}, m.generator, noise_options);
+      const at::Tensor pri_noise = prio ? at::randn({mb, n, 1}, m.generator, noise_options) : at::Tensor();
+      runStages(
+          side_by_side, intra,
+          [&] { m.step(w.decision, m.decision_critic, *m.decision_opt, w.decision_box, dec, idx, dec_noise, stats.decision); },
+          [&] {
+            if (prio) m.step(w.priority, m.priority_critic, *m.priority_opt, w.priority_box, pri, idx, pri_noise, stats.priority);
+          });
       ++steps;
     }
   }

@@ -9,6 +9,9 @@
 // (the reference's behaviour). Without a priority stage the switch only changes nothing.
 // GAE runs once per iteration before the epochs with the weights that collected the batch; the old
 // log-probabilities are evaluated then too, from the stored latents (exact, no atanh round trip).
+// Threads: with two stages and threads >= 2 the stages run side by side, each on its own thread with
+// threads / 2 LibTorch threads (they share no parameters; the entropy noise of both is drawn in the
+// sequential order first), so 2 threads give the same weights as 1, bit for bit. One stage uses all threads.
 // Torch-free header.
 #include <cstdint>
 #include <memory>
@@ -33,7 +36,8 @@ struct UpdateStats {
 
 class MappoTrainer {
  public:
-  MappoTrainer(const TrainConfig& config, int n_agents);  // seeds torch with config.seed, builds the networks
+  // Seeds torch with config.seed and builds the networks; threads: LibTorch intra-op threads of the run.
+  MappoTrainer(const TrainConfig& config, int n_agents, int threads);
   ~MappoTrainer();
 
   PolicySet& policies();

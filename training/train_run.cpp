@@ -103,7 +103,7 @@ class Run {
  public:
   Run(const TrainConfig& config, const TrainOptions& options)
       : cfg_(config), opt_(options), collector_(config, envDefFor(config)),
-        trainer_(config, collector_.agentCount()) {
+        trainer_(config, collector_.agentCount(), threads()) {
     if (options.workers > 0 || !options.listen.empty()) {
       RolloutServerDef d;
       d.listen = options.listen.empty() ? "127.0.0.1:0" : options.listen;

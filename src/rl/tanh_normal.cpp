@@ -64,4 +64,8 @@ at::Tensor TanhNormal::entropyEstimate(c10::optional<at::Generator> generator) c
   return -logProbOfLatent(rsampleLatent(generator));
 }
 
+at::Tensor TanhNormal::entropyEstimateFromNoise(const at::Tensor& eps) const {
+  return -logProbOfLatent(loc_ + scale_ * eps);
+}
+
 }  // namespace xpmarl

@@ -43,6 +43,8 @@ class TanhNormal {
   at::Tensor logProbOfLatent(const at::Tensor& z) const;
   // One-sample Monte-Carlo entropy estimate, [...], differentiable (see above).
   at::Tensor entropyEstimate(c10::optional<at::Generator> generator = c10::nullopt) const;
+  // The same estimate from given standard normals eps [..., d] (drawn by the caller, e.g. ahead of time).
+  at::Tensor entropyEstimateFromNoise(const at::Tensor& eps) const;
 
   // The transform a = T(z) and its inverse z = T^-1(a) (with the clamp above).
   at::Tensor toAction(const at::Tensor& z) const;

@@ -85,6 +85,25 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
   if (!HasFailure()) fs::remove_all(base);
 }
 
+// M1 has two PPO stages; with 2 threads they update side by side (one LibTorch thread each), which must
+// give the weights of the 1-thread run bit for bit.
+TEST(TrainThreads, TwoStagesSideBySideEqualTheSequentialUpdate) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path base = freshDir("threads");
+  const fs::path cfg = writeConfig(base, R"({"model": "m1", "seed": 5, "frames_per_iteration": 256,
+    "fragment_steps": 128, "checkpoint_every": 100, "ppo": {"iterations": 2, "epochs": 3, "minibatch": 128}})");
+  const fs::path one = base / "one", two = base / "two";
+  ASSERT_EQ(run("--workers 0 --threads 1 --config " + cfg.string() + " --out " + one.string(), base / "one.log"), 0)
+      << read(base / "one.log");
+  ASSERT_EQ(run("--workers 0 --threads 2 --config " + cfg.string() + " --out " + two.string(), base / "two.log"), 0)
+      << read(base / "two.log");
+  const std::string w1 = read(one / "final_policy.pt"), w2 = read(two / "final_policy.pt");
+  ASSERT_FALSE(w1.empty());
+  EXPECT_TRUE(w1 == w2) << "the side-by-side update changed the weights";
+  EXPECT_EQ(learningColumns(one / "train.csv"), learningColumns(two / "train.csv"));
+  if (!HasFailure()) fs::remove_all(base);
+}
+
 TEST(TrainConfig, ProblemsNameTheFileAndEveryKey) {
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path base = freshDir("badconfig");
