@@ -78,6 +78,7 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
   EnvDef def;
   def.scenario = resolveScenario(config);
   def.cosim = coSimulationDef(config);
+  def.stale_respawn_observation = config.stale_respawn_observation;
   XpEnv env(def);
   RunResult result;
   result.config = config;

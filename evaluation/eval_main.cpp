@@ -3,9 +3,11 @@
 // recorded steps of a 1,200-step episode, colliding agents re-spawned), seeds 0..runs-1. Per metric, the
 // single largest and smallest run are dropped and the median (and mean) of the rest is reported.
 // usage: xpmarl-eval --model rule --model m1:models/m1.pt [--model m2:models/m2.pt] [--runs 32]
-//                    [--scenario cpm_full] [--background N] [--sample-actions] [--json FILE] [--markdown FILE]
+//                    [--scenario cpm_full] [--background N] [--sample-actions] [--stale-respawn-observation]
+//                    [--json FILE] [--markdown FILE]
 // --sample-actions draws the learned models' actions from their distributions (seeded per run) instead of
 // the mode; the reference's evaluation may have sampled (SPEC §7.1), so both are worth reporting.
+// --stale-respawn-observation uses the reference's step order (SPEC §9.2) for every model.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -71,7 +73,7 @@ int count(const std::string& option, const std::string& v) {
 int main(int argc, char** argv) {
   std::vector<ModelSpec> models;
   int runs = 32, background = 0;
-  bool sample = false;
+  bool sample = false, stale = false;
   std::string scenario = "cpm_full", json_out, md_out;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -90,6 +92,8 @@ int main(int argc, char** argv) {
         background = count(a, value());
       } else if (a == "--sample-actions") {
         sample = true;
+      } else if (a == "--stale-respawn-observation") {
+        stale = true;
       } else if (a == "--scenario") {
         scenario = value();
       } else if (a == "--json") {
@@ -112,6 +116,7 @@ int main(int argc, char** argv) {
                                         "centerline_deviation", "collision_rate_agent_vehicle"};
     nlohmann::json report{{"scenario", scenario}, {"runs", runs}, {"background", background},
                           {"sample_actions", sample},
+                          {"stale_respawn_observation", stale},
                           {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
                           {"models", nlohmann::json::array()}};
     for (const ModelSpec& m : models) {
@@ -129,6 +134,7 @@ int main(int argc, char** argv) {
         c.controller = m.controller;
         c.policy = m.policy;
         c.sample_actions = sample && m.controller != "rule";
+        c.stale_respawn_observation = stale;
         c.progress = false;
         auto controller = makeController(m, c.seed, sample);
         name = controller->name();

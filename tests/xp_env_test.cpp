@@ -103,6 +103,50 @@ TEST(XpEnv, TestingRulesRespawnCollidingAgentsAndKeepTheOthers) {
   EXPECT_GT(respawns, 2);
 }
 
+// SPEC §9.2: the reference observes before the re-spawns of a step. Both orders agree until the first
+// re-spawn; at that step the stale order still shows the pre-reset state, the default the re-spawned one.
+TEST(XpEnv, StaleRespawnObservationKeepsThePreResetStateForOneStep) {
+  EnvDef fresh_def = envDef("cpm_full");
+  fresh_def.scenario.agents = 4;
+  EnvDef stale_def = fresh_def;
+  stale_def.stale_respawn_observation = true;
+  XpEnv fresh(fresh_def);
+  fresh.reset(5);
+  const EnvStep first_fresh = fresh.last();
+  bool respawned = false;
+  std::vector<EnvStep> fresh_steps;
+  for (int t = 0; t < 300 && !respawned; ++t) {
+    std::vector<CavCommand> a = constant(4, 0.5, 0.0);
+    a[0] = {1.0, 0.6};
+    fresh_steps.push_back(fresh.step(a));
+    respawned = fresh_steps.back().respawned[0];
+  }
+  ASSERT_TRUE(respawned);
+  fresh.sim().sumo().close();
+  XpEnv stale(stale_def);
+  stale.reset(5);
+  ASSERT_EQ(stale.last().observations, first_fresh.observations);
+  for (std::size_t t = 0; t < fresh_steps.size(); ++t) {
+    std::vector<CavCommand> a = constant(4, 0.5, 0.0);
+    a[0] = {1.0, 0.6};
+    const EnvStep& s = stale.step(a);
+    ASSERT_EQ(s.respawned, fresh_steps[t].respawned) << "step " << t;
+    if (t + 1 < fresh_steps.size()) {
+      ASSERT_EQ(s.observations, fresh_steps[t].observations) << "step " << t;
+    } else {
+      EXPECT_NE(s.observations.row(0), fresh_steps[t].observations.row(0));
+      // The rows of the agents that were not re-spawned and do not see agent 0 agree.
+      for (int i = 1; i < 4; ++i) {
+        const bool sees_0 = s.neighbours[i][0] == 0 || s.neighbours[i][1] == 0 ||
+                            fresh_steps[t].neighbours[i][0] == 0 || fresh_steps[t].neighbours[i][1] == 0;
+        if (!sees_0) {
+          EXPECT_EQ(s.observations.row(i), fresh_steps[t].observations.row(i)) << "agent " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(XpEnv, BackgroundVehiclesAreObservedAsNeighbours) {
   EnvDef def = envDef("cpm_full", 30);
   def.scenario.agents = 4;

@@ -119,6 +119,7 @@ TEST(XpmarlSumoRun, ShippedPoliciesReproduceTheReportedResults) {
       std::string args = "--scenario " + report.at("scenario").get<std::string>() + " --controller " + spec.substr(0, colon);
       if (colon != std::string::npos) args += " --policy " XPMARL_SOURCE_DIR "/" + spec.substr(colon + 1);
       if (report.value("sample_actions", false) && colon != std::string::npos) args += " --sample-actions";
+      if (report.value("stale_respawn_observation", false)) args += " --stale-respawn-observation";
       for (std::size_t k = 0; k < 2; ++k) {
         const nlohmann::json& reported = model.at("runs").at(k);
         const std::string metrics = scratch("reproduce.json");

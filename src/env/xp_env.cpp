@@ -169,6 +169,7 @@ const EnvStep& XpEnv::step(const std::vector<CavCommand>& actions) {
   out.truncated = out.step >= def_.scenario.episode_steps - 1;
   out.done = out.truncated || (def_.scenario.rules == EpisodeRules::Training && any_collision);
 
+  if (def_.stale_respawn_observation) observeAll(out);
   // Re-spawns (SPEC §3.2): testing re-spawns every agent in a collision or at its entry/exit; training
   // re-spawns agents at their entry/exit while the episode goes on.
   if (!out.done || def_.scenario.rules == EpisodeRules::Testing) {
@@ -183,7 +184,7 @@ const EnvStep& XpEnv::step(const std::vector<CavCommand>& actions) {
       }
     }
   }
-  observeAll(out);
+  if (!def_.stale_respawn_observation) observeAll(out);
   last_ = std::move(out);
   return last_;
 }

@@ -29,11 +29,15 @@ struct EnvDef {
   CoSimulationDef cosim;  // SUMO connection, dynamics, background traffic; files come from the scenario
   RewardDef reward;
   ObservationDef observation;
+  // The reference's step order (SPEC §9.2): observations are computed before the re-spawns of the step, so
+  // a re-spawned agent (and every agent looking at it) acts once on the pre-reset state. Off: after them.
+  bool stale_respawn_observation = false;
 };
 
 struct EnvStep {
   int step = 0;                              // steps since the last full reset
-  ObservationMatrix observations;            // agents x 32, after this step (and after re-spawns)
+  ObservationMatrix observations;            // agents x 32, after this step (and after re-spawns, unless
+                                             // EnvDef::stale_respawn_observation)
   std::vector<std::array<int, 2>> neighbours;  // per agent: indices into the world's vehicles (agents first,
                                                // then background), kNoNeighbour if none
   std::vector<double> rewards;

@@ -139,6 +139,8 @@ const std::vector<Setting>& settings() {
        [](RunConfig& c, const std::string&) { c.sequential = true; return std::string(); }},
       {"sample-actions", nullptr, "m1..m5: sample actions and priority scores (seeded by --seed) instead of the mode",
        [](RunConfig& c, const std::string&) { c.sample_actions = true; return std::string(); }},
+      {"stale-respawn-observation", nullptr, "the reference's step order: a re-spawned agent acts once on its pre-reset observation",
+       [](RunConfig& c, const std::string&) { c.stale_respawn_observation = true; return std::string(); }},
       {"noise-reference-layout", nullptr, "M5: the reference code's noise layout, with noise on zero placeholders",
        [](RunConfig& c, const std::string&) { c.noise_reference_layout = true; return std::string(); }},
       {"obs-output", "FILE", "per-step observations of every agent as JSON lines",
@@ -256,6 +258,7 @@ void applyConfigFile(const std::string& path, RunConfig& config, std::vector<std
       if (name == "quiet") config.progress = true;
       if (name == "sequential") config.sequential = false;
       if (name == "sample-actions") config.sample_actions = false;
+      if (name == "stale-respawn-observation") config.stale_respawn_observation = false;
       if (name == "noise-reference-layout") config.noise_reference_layout = false;
       continue;
     }
@@ -408,6 +411,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"obs_output", c.obs_output},
                         {"sequential", c.sequential},
                         {"sample_actions", c.sample_actions},
+                        {"stale_respawn_observation", c.stale_respawn_observation},
                         {"noise_reference_layout", c.noise_reference_layout},
                         {"background", c.background},
                         {"fcd_output", c.fcd_output},

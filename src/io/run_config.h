@@ -35,6 +35,7 @@ struct RunConfig {
   std::string obs_output;                // JSON lines: step, agent, rank, observation
   bool sequential = false;               // one policy pass per agent instead of one per dependency level
   bool sample_actions = false;           // m1..m5: sample actions/scores (seeded) instead of the mode
+  bool stale_respawn_observation = false; // the reference's order: observe before re-spawns (SPEC §9.2)
   bool noise_reference_layout = false;   // M5: the reference code's noise layout and placeholder noise
   int background = 0;
   std::string fcd_output;
