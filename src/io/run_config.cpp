@@ -125,7 +125,7 @@ const std::vector<Setting>& settings() {
          c.seed = static_cast<std::uint64_t>(n);
          return std::string();
        }},
-      {"controller", "NAME", "rule (rule-based baseline), or a model: m1 XP-MARL, m2 MAPPO, m3 opponent modelling, m4 random priorities, m5 communication noise",
+      {"controller", "NAME", "a model: m1 XP-MARL (default), m2 MAPPO, m3 opponent modelling, m4 random priorities, m5 communication noise; or rule (rule-based baseline)",
        [](RunConfig& c, const std::string& v) {
          for (const auto& k : knownControllers())
            if (k == v) return c.controller = v, std::string();
