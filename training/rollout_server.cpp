@@ -262,8 +262,12 @@ struct RolloutServer::Impl {
   void signalHook() {
     if (def.signal_worker_after < 0 || signalled || received_total < def.signal_worker_after || children.empty())
       return;
+    // A started worker that is connected (so it holds or will get tasks), not one still starting up.
+    pid_t victim = 0;
+    for (const ConnPtr& c : conns)
+      if (c->open && c->hello && children.count(static_cast<pid_t>(c->pid))) victim = static_cast<pid_t>(c->pid);
+    if (victim == 0) return;
     signalled = true;
-    const pid_t victim = *children.begin();
     say("test hook: sending signal " + std::to_string(def.test_signal) + " to worker pid " + std::to_string(victim) +
         " after " + std::to_string(received_total) + " fragments");
     ::kill(victim, def.test_signal);
@@ -302,7 +306,8 @@ RolloutServer::~RolloutServer() {
   boost::system::error_code ignored;
   m.acceptor.close(ignored);
   for (const ConnPtr& c : m.conns) c->socket.close(ignored);
-  for (pid_t pid : m.children) ::kill(pid, SIGTERM);
+  // SIGKILL: a stopped or hung worker would never act on SIGTERM, and waitpid would wait forever.
+  for (pid_t pid : m.children) ::kill(pid, SIGKILL);
   for (pid_t pid : m.children) ::waitpid(pid, nullptr, 0);
 }
 
