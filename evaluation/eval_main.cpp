@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/option_int.h"
 #include "learned_controllers.h"
 #include "rule_based_controller.h"
 #include "run_session.h"
@@ -55,19 +56,6 @@ Stat trimmed(std::vector<double> v) {
   return s;
 }
 
-// A non-negative integer option value, or an Error naming the option.
-int count(const std::string& option, const std::string& v) {
-  std::size_t used = 0;
-  long x = -1;
-  try {
-    x = std::stol(v, &used);
-  } catch (const std::exception&) {
-  }
-  if (used != v.size() || x < 0 || x > 1'000'000)
-    throw xpmarl::Error("option '" + option + "': expected an integer >= 0, got '" + v + "'");
-  return static_cast<int>(x);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -87,9 +75,9 @@ int main(int argc, char** argv) {
         const std::size_t colon = v.find(':');
         models.push_back({v.substr(0, colon), colon == std::string::npos ? "" : v.substr(colon + 1)});
       } else if (a == "--runs") {
-        runs = count(a, value());
+        runs = xpmarl::parseOptionInt(a, value(), 0);
       } else if (a == "--background") {
-        background = count(a, value());
+        background = xpmarl::parseOptionInt(a, value(), 0);
       } else if (a == "--sample-actions") {
         sample = true;
       } else if (a == "--stale-respawn-observation") {

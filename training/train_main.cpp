@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "geometry/error.h"
+#include "io/option_int.h"
 #include "rollout_server.h"
 #include "train_config.h"
 #include "train_run.h"
@@ -33,16 +34,6 @@ constexpr const char* kUsage =
     "                   machines run `xpmarl-train worker --learner A:P`\n"
     "  --task-timeout S a worker that holds one fragment task longer than S seconds (default 300) is dropped\n"
     "                   (a started one is killed and restarted) and the task is collected again\n";
-
-int parseInt(const std::string& flag, const std::string& v, int min) {
-  try {
-    std::size_t used = 0;
-    const long x = std::stol(v, &used);
-    if (used == v.size() && x >= min && x < 1'000'000'000) return static_cast<int>(x);
-  } catch (const std::exception&) {
-  }
-  throw xpmarl::Error(flag + ": expected an integer >= " + std::to_string(min) + ", got '" + v + "'");
-}
 
 }  // namespace
 
@@ -82,11 +73,11 @@ int main(int argc, char** argv) {
       if (a == "--config") config_path = value();
       else if (a == "--out") out = value();
       else if (a == "--resume") resume = value();
-      else if (a == "--threads") options.threads = parseInt(a, value(), 1);
-      else if (a == "--stop-after") options.stop_after = parseInt(a, value(), 0);
-      else if (a == "--workers") options.workers = parseInt(a, value(), 0);
+      else if (a == "--threads") options.threads = xpmarl::parseOptionInt(a, value(), 1);
+      else if (a == "--stop-after") options.stop_after = xpmarl::parseOptionInt(a, value(), 0);
+      else if (a == "--workers") options.workers = xpmarl::parseOptionInt(a, value(), 0);
       else if (a == "--listen") options.listen = value();
-      else if (a == "--task-timeout") options.task_timeout = parseInt(a, value(), 1);
+      else if (a == "--task-timeout") options.task_timeout = xpmarl::parseOptionInt(a, value(), 1);
       else if (a == "--help" || a == "-h") {
         std::cout << kUsage;
         return 0;

@@ -47,45 +47,52 @@ int run(const std::string& args, const fs::path& log) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+// Runs the tiny config in-process and with 2 workers under a test hook (environment variable `hook` = 2:
+// act on one connected worker after 2 fragments). Returns the workers run's log; `same_weights` tells
+// whether both runs ended with identical weights.
+struct HookedRun {
+  int rc = -1;
+  std::string log;
+  bool same_weights = false;
+};
+HookedRun runLocallyAndWithAWorkerHook(const fs::path& d, const char* hook, const std::string& worker_args) {
+  HookedRun r;
+  const std::string cfg = (d / "config_in.json").string();
+  if (run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log") != 0) {
+    r.log = read(d / "local.log");
+    return r;
+  }
+  ::setenv(hook, "2", 1);
+  r.rc = run("--workers 2 " + worker_args + " --config " + cfg + " --out " + (d / "workers").string(), d / "workers.log");
+  ::unsetenv(hook);
+  r.log = read(d / "workers.log");
+  const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
+  r.same_weights = !a.empty() && a == b;
+  return r;
+}
+
 TEST(TrainWorkers, AWorkerKilledMidIterationIsReplacedAndTheRunMatchesInProcessCollection) {
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path d = freshDir("kill");
-  const std::string cfg = (d / "config_in.json").string();
-  ASSERT_EQ(run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log"), 0)
-      << read(d / "local.log");
-  ::setenv("XPMARL_TEST_KILL_WORKER_AFTER", "2", 1);
-  const int rc = run("--workers 2 --config " + cfg + " --out " + (d / "workers").string(), d / "workers.log");
-  ::unsetenv("XPMARL_TEST_KILL_WORKER_AFTER");
-  const std::string log = read(d / "workers.log");
-  ASSERT_EQ(rc, 0) << log;
-  EXPECT_NE(log.find("killed by signal 9; starting a new one"), std::string::npos) << log;
-  EXPECT_NE(log.find("goes back to the queue"), std::string::npos) << log;
-  EXPECT_NE(log.find("iter 3/3"), std::string::npos) << log;
-  const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
-  ASSERT_FALSE(a.empty());
-  EXPECT_TRUE(a == b) << "worker collection changed the weights";
+  const HookedRun r = runLocallyAndWithAWorkerHook(d, "XPMARL_TEST_KILL_WORKER_AFTER", "");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_NE(r.log.find("killed by signal 9; starting a new one"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("goes back to the queue"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("iter 3/3"), std::string::npos) << r.log;
+  EXPECT_TRUE(r.same_weights) << "worker collection changed the weights";
   if (!HasFailure()) fs::remove_all(d);
 }
 
 TEST(TrainWorkers, AHungWorkerTimesOutIsReplacedAndTheRunMatchesInProcessCollection) {
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path d = freshDir("hang");
-  const std::string cfg = (d / "config_in.json").string();
-  ASSERT_EQ(run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log"), 0)
-      << read(d / "local.log");
   // SIGSTOP: the worker keeps its connection open but never answers.
-  ::setenv("XPMARL_TEST_STOP_WORKER_AFTER", "2", 1);
-  const int rc = run("--workers 2 --task-timeout 3 --config " + cfg + " --out " + (d / "workers").string(),
-                     d / "workers.log");
-  ::unsetenv("XPMARL_TEST_STOP_WORKER_AFTER");
-  const std::string log = read(d / "workers.log");
-  ASSERT_EQ(rc, 0) << log;
-  EXPECT_NE(log.find("no fragment within the task timeout of 3 s"), std::string::npos) << log;
-  EXPECT_NE(log.find("killed by signal 9; starting a new one"), std::string::npos) << log;
-  EXPECT_NE(log.find("iter 3/3"), std::string::npos) << log;
-  const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
-  ASSERT_FALSE(a.empty());
-  EXPECT_TRUE(a == b) << "the timed-out worker changed the weights";
+  const HookedRun r = runLocallyAndWithAWorkerHook(d, "XPMARL_TEST_STOP_WORKER_AFTER", "--task-timeout 3");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_NE(r.log.find("no fragment within the task timeout of 3 s"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("killed by signal 9; starting a new one"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("iter 3/3"), std::string::npos) << r.log;
+  EXPECT_TRUE(r.same_weights) << "the timed-out worker changed the weights";
   if (!HasFailure()) fs::remove_all(d);
 }
 
