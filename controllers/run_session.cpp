@@ -1,7 +1,10 @@
 #include "run_session.h"
 
 #include <fstream>
+#include <memory>
 
+#include "core/seed.h"
+#include "event_log.h"
 #include "io/progress.h"
 
 namespace xpmarl {
@@ -29,9 +32,9 @@ std::string scenarioDirectory() {
   return XPMARL_SCENARIO_DIR;
 }
 
-// One JSON line per agent: the observation its decision policy saw at step t, and its priority position
-// (0 = acted first; null without priorities).
-void writeObservations(std::ostream& out, int t, const Controller& controller) {
+// One JSON line per agent: the observation its decision policy saw at step t, its priority position
+// (0 = acted first; null without priorities) and the command it chose.
+void writeObservations(std::ostream& out, int t, const Controller& controller, const std::vector<CavCommand>& actions) {
   const ObservationMatrix& obs = controller.lastDecisionObservations();
   const std::vector<int>& rank = controller.lastRank();
   std::vector<int> position(obs.rows(), -1);
@@ -40,6 +43,7 @@ void writeObservations(std::ostream& out, int t, const Controller& controller) {
     nlohmann::json line{{"step", t}, {"agent", i}, {"rank", nullptr}};
     if (position[i] >= 0) line["rank"] = position[i];
     line["observation"] = std::vector<double>(obs.row(i).data(), obs.row(i).data() + obs.cols());
+    line["action"] = {actions[i].speed, actions[i].steering};
     out << line.dump() << "\n";
   }
   if (!out) throw Error("--obs-output: write failed");
@@ -89,6 +93,11 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
 
   std::uint64_t episode = 0;
   env.reset(config.seed);
+  std::unique_ptr<EventLog> events;
+  if (!config.events_output.empty()) {
+    events = std::make_unique<EventLog>(config.events_output);
+    events->reset(env, -1, 0);
+  }
   RunMetrics metrics;
   ProgressLine line(config.progress ? progress : nullptr, config.steps, "steps");
   std::ofstream obs_out;
@@ -98,19 +107,22 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
   }
   for (int t = 0; t < config.steps; ++t) {
     const std::vector<CavCommand> actions = controller.act(env);
-    if (obs_out.is_open()) writeObservations(obs_out, t, controller);
+    if (obs_out.is_open()) writeObservations(obs_out, t, controller, actions);
     const EnvStep& st = env.step(actions);
+    if (events) events->step(env, t, static_cast<int>(episode), actions);
     metrics.record(st.collisions, st.speeds, st.centerline_distances);
     result.sumo_collisions += static_cast<std::int64_t>(st.sumo_collisions.size());
     for (bool r : st.respawned) result.respawns += r;
     for (double r : st.rewards) result.reward_sum += r;
     if (st.done && t + 1 < config.steps) {
       ++result.episodes;
-      env.reset(config.seed + 1000003ULL * ++episode);
+      env.reset(episodeSeed(config.seed, ++episode));
+      if (events) events->reset(env, t, static_cast<int>(episode));
     }
     line.update(t + 1);
   }
   line.finish(config.steps);
+  if (events) events->close(config.steps);
   result.wall_seconds = line.elapsedSeconds();
   result.metrics = metrics.summary();
   env.sim().sumo().close();

@@ -2,7 +2,8 @@
 // One `xpmarl-sumo` run: an XpEnv on the configured scenario (a generic one from --net/--routes: testing
 // rules of SPEC §3.2, i.e. an agent in a collision or at the entry/exit of an open path is re-spawned at
 // once and the others keep running), `steps` control steps, metrics as in §6.2. Under training rules an
-// episode that ends is followed by a full reset with a seed derived from the run seed.
+// episode that ends is followed by a full reset with episodeSeed(run seed, episode) (core/seed.h), as the
+// rollout collector resets its fragments.
 #include <ostream>
 #include <string>
 

@@ -15,7 +15,9 @@ gtest_discover_tests(xpmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 file(GLOB XPMARL_RL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rl/*_test.cpp)
 if(XPMARL_RL_TEST_SOURCES AND TARGET xpmarl_rl)
   add_executable(xpmarl_rl_tests ${XPMARL_RL_TEST_SOURCES})
-  target_link_libraries(xpmarl_rl_tests PRIVATE xpmarl_rl GTest::gtest GTest::gtest_main)
+  # The decision-identity test runs the rollout collector in-process and xpmarl-sumo as a binary.
+  target_link_libraries(xpmarl_rl_tests PRIVATE xpmarl_rl xpmarl_training GTest::gtest GTest::gtest_main)
+  add_dependencies(xpmarl_rl_tests xpmarl-sumo)
   target_compile_definitions(xpmarl_rl_tests PRIVATE
     XPMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" XPMARL_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(xpmarl_rl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

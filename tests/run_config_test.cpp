@@ -198,7 +198,7 @@ TEST(RunConfigTest, BackgroundZeroAllowedNegativeRejected) {
   EXPECT_EQ(parseCommandLine({"--net", d.net, "--background", "12"}).config.background, 12);
   EXPECT_EQ(problemsOf({"--net", d.net, "--background", "-1"}),
             Lines{"--background '-1': expected an integer >= 0"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--seed", "-5"}), Lines{"--seed '-5': expected an integer >= 0"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--seed", "-5"}), Lines{"--seed '-5': expected an integer in [0, 2^64)"});
 }
 
 TEST(RunConfigTest, SumoPortRange) {

@@ -1,22 +1,23 @@
 #pragma once
-// Collects fragments on one environment (one SUMO per process) with SAMPLED actions, mirroring how
-// controllers/learned_controllers.cpp acts at evaluation (which uses the mode):
-//   M1/M5: priority scores sampled from the priority actor -> rank -> level-batched action propagation
-//          (M5: communication noise on the slots); M4: a random permutation; M3: opponent modelling;
-//   M2: one pass on the 32-value observation.
-// Fragment (iteration k, index f) starts with a full reset; episodes that end inside it are followed by a
-// reset with the next derived seed. All randomness (reset seeds, action and score noise, M4 ranks, M5
-// noise) derives from (run seed, k, f), so the fragment is a pure function of the weights and these numbers.
+// Collects fragments on one environment (one SUMO per process) with SAMPLED actions through the decision
+// pipeline of src/xp, the code xpmarl-sumo's learned controllers run (xp/decision_pipeline.h).
+// Fragment (iteration k, index f) has the seed deriveSeed(run seed, {k, f}): its episodes reset with
+// episodeSeed(that seed, e) and its pipeline is seeded with it, exactly as `xpmarl-sumo --seed <that seed>
+// --sample-actions` under training rules, so the executed trajectory is that run's (tested). The observations
+// a bootstrap value needs at an episode's or the fragment's end are chosen by a second pipeline with its own
+// stream, which leaves the executed trajectory untouched. The fragment is a pure function of the weights
+// and (run seed, k, f).
+#include <cstdint>
 #include <memory>
 #include <string>
 
+#include "env/xp_env.h"
 #include "fragment.h"
 #include "train_config.h"
 
 namespace xpmarl {
 
 class PolicySet;
-struct EnvDef;
 
 class FragmentCollector {
  public:
@@ -30,5 +31,10 @@ class FragmentCollector {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The seed of fragment (iteration, index) of a run.
+std::uint64_t fragmentSeed(std::uint64_t run_seed, int iteration, int index);
+// The environment a run's fragments are collected on: its scenario, default co-simulation settings.
+EnvDef trainingEnvDef(const TrainConfig& config);
 
 }  // namespace xpmarl

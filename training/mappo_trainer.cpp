@@ -7,6 +7,7 @@
 #include <ATen/ATen.h>
 #include <torch/types.h>
 
+#include "core/seed.h"
 #include "geometry/error.h"
 #include "rl/checkpoint.h"
 #include "rl/gae.h"
@@ -109,18 +110,18 @@ struct MappoTrainer::Impl {
       : config(c),
         n_agents(n),
         threads(t),
-        policies(PolicySet::random(c.usesActionSlots() ? 36 : 32, c.hasPriorityActor(), c.seed)) {
+        policies(PolicySet::random(decisionObservationSize(c.variant()), usesPriorityPolicy(c.variant()), c.seed)) {
     // Networks in a fixed order from the run seed: decision actor, priority actor, decision critic,
     // priority critic (the PolicySet's own actors are replaced so the config's network settings apply).
     seedTorch(c.seed);
     PolicyWeights& w = policies.weights();
-    const int width = c.usesActionSlots() ? 36 : 32;
+    const int width = decisionObservationSize(c.variant());
     w.decision = ActorNet(width, 2, c.network);
-    if (c.hasPriorityActor()) w.priority = ActorNet(kPriorityWidth, 1, c.network);
+    if (usesPriorityPolicy(c.variant())) w.priority = ActorNet(kPriorityWidth, 1, c.network);
     decision_critic = CentralCritic(n, width, c.network);
-    if (c.hasPriorityActor()) priority_critic = CentralCritic(n, kPriorityWidth, c.network);
+    if (usesPriorityPolicy(c.variant())) priority_critic = CentralCritic(n, kPriorityWidth, c.network);
     decision_opt = std::make_unique<PpoOptimizer>(parametersOf({w.decision.get(), decision_critic.get()}), c.ppo);
-    if (c.hasPriorityActor()) {
+    if (usesPriorityPolicy(c.variant())) {
       PpoConfig pc = c.ppo;
       if (c.reference_shared_advantage) pc.decay_lr = false;
       priority_opt = std::make_unique<PpoOptimizer>(parametersOf({w.priority.get(), priority_critic.get()}), pc);
@@ -207,7 +208,7 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
   const int64_t F = static_cast<int64_t>(batch.size()), L = batch.front().steps, n = m.n_agents;
   const int64_t W = batch.front().decision_width;
   for (const Fragment& f : batch)
-    if (f.steps != L || f.agents != n || f.decision_width != W || f.has_priority != m.config.hasPriorityActor())
+    if (f.steps != L || f.agents != n || f.decision_width != W || f.has_priority != usesPriorityPolicy(m.config.variant()))
       throw Error("training: fragments of different shapes in one batch");
   PolicyWeights& w = m.policies.weights();
   const at::Tensor rewards = stack(batch, &Fragment::rewards, {F, L, n});
@@ -230,7 +231,7 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
     d.value_targets = vt.reshape({N, n});
     return d;
   };
-  const bool prio = m.config.hasPriorityActor();
+  const bool prio = usesPriorityPolicy(m.config.variant());
   const bool side_by_side = prio && m.threads >= 2;
   const int intra = side_by_side ? m.threads / 2 : m.threads;
   IntraOpThreads scope(intra, m.threads);

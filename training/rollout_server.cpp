@@ -386,9 +386,7 @@ int runRolloutWorker(const std::string& learner, std::ostream& log) {
         }
         config = trainConfigFromJson(j, "the learner's config");
         useTorchThreads(1);
-        EnvDef env;
-        env.scenario = loadScenario(config->scenario, XPMARL_SCENARIO_DIR);
-        collector = std::make_unique<FragmentCollector>(*config, env);
+        collector = std::make_unique<FragmentCollector>(*config, trainingEnvDef(*config));
       } else if (h.type == MessageType::Weights) {
         auto [v, bytes] = decodeWeights(body);
         {

@@ -53,20 +53,6 @@ void readString(const nlohmann::json& j, const std::string& where, const char* n
 
 }  // namespace
 
-TrainVariant TrainConfig::variant() const {
-  if (model == "m1") return TrainVariant::M1;
-  if (model == "m2") return TrainVariant::M2;
-  if (model == "m3") return TrainVariant::M3;
-  if (model == "m4") return TrainVariant::M4;
-  if (model == "m5") return TrainVariant::M5;
-  throw Error("unknown model '" + model + "' (m1..m5)");
-}
-
-bool TrainConfig::hasPriorityActor() const {
-  return variant() == TrainVariant::M1 || variant() == TrainVariant::M5;
-}
-bool TrainConfig::usesActionSlots() const { return variant() != TrainVariant::M2; }
-
 TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw Error(where + ": expected a JSON object");
   std::vector<std::string> bad;
@@ -78,8 +64,11 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
       bad.push_back(key(where, k) + " is not a known key (known: " + known + ")");
     }
   readString(j, where, "model", c.model, bad);
-  if (c.model != "m1" && c.model != "m2" && c.model != "m3" && c.model != "m4" && c.model != "m5")
+  try {
+    parseModelVariant(c.model);
+  } catch (const Error&) {
     bad.push_back(key(where, "model") + " must be one of m1, m2, m3, m4, m5 (got '" + c.model + "')");
+  }
   readString(j, where, "scenario", c.scenario, bad);
   if (j.contains("seed")) {
     if (!j.at("seed").is_number_unsigned() && !(j.at("seed").is_number_integer() && j.at("seed").get<long long>() >= 0))
@@ -144,18 +133,6 @@ nlohmann::json toJson(const TrainConfig& c) {
           {"noise_reference_layout", c.noise_reference_layout},
           {"ppo", toJson(c.ppo)},
           {"network", toJson(c.network)}};
-}
-
-std::uint64_t deriveSeed(std::uint64_t seed, std::initializer_list<std::uint64_t> path) {
-  auto mix = [](std::uint64_t z) {
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
-  std::uint64_t h = mix(seed);
-  for (std::uint64_t p : path) h = mix(h ^ mix(p + 0x632be59bd9b4e019ULL));
-  return h;
 }
 
 }  // namespace xpmarl

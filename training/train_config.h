@@ -13,10 +13,9 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "rl/mappo_config.h"
+#include "xp/model_variant.h"
 
 namespace xpmarl {
-
-enum class TrainVariant { M1, M2, M3, M4, M5 };
 
 struct TrainConfig {
   std::string model = "m1";                    // m1..m5 (SPEC §7.5)
@@ -32,9 +31,7 @@ struct TrainConfig {
   PpoConfig ppo;
   NetworkConfig network;
 
-  TrainVariant variant() const;
-  bool hasPriorityActor() const;  // M1, M5
-  bool usesActionSlots() const;   // all but M2 (36-value decision observation)
+  ModelVariant variant() const { return parseModelVariant(model); }
   int fragmentsPerIteration() const { return frames_per_iteration / fragment_steps; }
 };
 
@@ -43,8 +40,5 @@ struct TrainConfig {
 TrainConfig loadTrainConfig(const std::string& path);
 TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where);
 nlohmann::json toJson(const TrainConfig& c);
-
-// Deterministic 64-bit seed from a run seed and a path of indices (splitmix64 chain).
-std::uint64_t deriveSeed(std::uint64_t seed, std::initializer_list<std::uint64_t> path);
 
 }  // namespace xpmarl

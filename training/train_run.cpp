@@ -93,16 +93,10 @@ std::string duration(double s) {
   return o.str();
 }
 
-EnvDef envDefFor(const TrainConfig& c) {
-  EnvDef def;
-  def.scenario = loadScenario(c.scenario, XPMARL_SCENARIO_DIR);
-  return def;
-}
-
 class Run {
  public:
   Run(const TrainConfig& config, const TrainOptions& options)
-      : cfg_(config), opt_(options), collector_(config, envDefFor(config)),
+      : cfg_(config), opt_(options), collector_(config, trainingEnvDef(config)),
         trainer_(config, collector_.agentCount(), threads()) {
     if (options.workers > 0 || !options.listen.empty()) {
       RolloutServerDef d;

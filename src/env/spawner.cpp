@@ -30,7 +30,7 @@ Spawn Spawner::draw(const std::vector<ReferencePath>& paths, const std::vector<i
     bool clear = true;
     for (const Vec2& o : occupied)
       if ((o - position).norm() < rule_.min_center_distance) clear = false;
-    if (clear) return Spawn{path, spawnState(position, yaw, speed)};
+    if (clear) return Spawn{path, k, spawnState(position, yaw, speed)};
   }
   throw Error("cannot place another agent: no free spawn point after " + std::to_string(rule_.max_tries) +
               " tries (too many agents for this map, minimum spacing " +

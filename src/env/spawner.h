@@ -22,6 +22,7 @@ struct SpawnRule {
 
 struct Spawn {
   int path = -1;
+  int point = -1;  // centre-line point index
   CavState state;
 };
 

@@ -11,6 +11,16 @@ constexpr int kTriesPerAgent = 2000;
 constexpr int kPlacementAttempts = 50;
 }  // namespace
 
+const char* spawnReasonName(SpawnReason r) {
+  switch (r) {
+    case SpawnReason::Reset: return "reset";
+    case SpawnReason::Collision: return "collision";
+    case SpawnReason::Entry: return "entry";
+    case SpawnReason::Exit: return "exit";
+  }
+  return "?";
+}
+
 XpEnv::XpEnv(const EnvDef& def) : def_(def) {
   CoSimulationDef cosim = def_.cosim;
   cosim.sumo.net_file = def_.scenario.net;
@@ -35,18 +45,45 @@ std::vector<Vec2> XpEnv::occupiedExcept(int agent) const {
   return out;
 }
 
-void XpEnv::spawn(int agent, const std::vector<Vec2>& occupied) {
+SpawnRecord XpEnv::spawn(int agent, const std::vector<Vec2>& occupied, SpawnReason reason) {
   Spawn s = spawner_->draw(sim_->paths(), candidate_paths_, occupied);
   sim_->spawnAgent(agent, s.path, s.state);
   PathTracker tracker(sim_->paths()[s.path], tracker_capacity_);
   const PathClosest c = tracker.closest(s.state.pose.position_world);
   const BoundaryDistances bounds = tracker.boundaryDistances(sim_->agentBox(agent));
-  AgentBook book{tracker, tracker.shortTermPoints(c.index), 0.0, 0.0, {}};
+  const SpawnRecord record{agent, s.path, s.point, reason, s.state.pose.position_world, s.state.pose.yaw,
+                           s.state.speed()};
+  AgentBook book{tracker, tracker.shortTermPoints(c.index), 0.0, 0.0, {}, record, 0};
   if (agent < static_cast<int>(agents_.size()))
     agents_[agent] = std::move(book);
   else
     agents_.push_back(std::move(book));
   updateFeatures(agent, c, bounds);
+  return record;
+}
+
+CollisionRecord XpEnv::collisionRecord(int agent, const CollisionReport& c) const {
+  const AgentBook& book = agents_[agent];
+  const CavState& s = sim_->agentState(agent);
+  CollisionRecord r;
+  r.agent = agent;
+  r.agent_agent = c.agent_agent[agent];
+  r.agent_lane = c.agent_lane[agent];
+  r.agent_vehicle = c.agent_vehicle[agent];
+  r.position_world = s.pose.position_world;
+  r.yaw = s.pose.yaw;
+  r.speed = s.speed();
+  r.path = book.spawned.path;
+  r.spawn_point = book.spawned.point;
+  r.spawn_reason = book.spawned.reason;
+  r.steps_since_spawn = book.steps_since_spawn;
+  const PathClosest closest = book.tracker.closest(s.pose.position_world);
+  r.closest_index = closest.index;
+  r.s_along_path = sim_->paths()[book.spawned.path].center_world.arcLengthAtVertex(
+      std::min<std::size_t>(closest.index, sim_->paths()[book.spawned.path].center_world.size() - 1));
+  r.bounds = book.tracker.boundaryDistances(sim_->agentBox(agent));
+  r.center_distance = closest.distance;
+  return r;
 }
 
 void XpEnv::updateFeatures(int agent, const PathClosest& closest, const BoundaryDistances& bounds) {
@@ -64,12 +101,14 @@ const EnvStep& XpEnv::reset(std::uint64_t seed) {
   // Full reset (SPEC §3.1 step 4): agents placed in index order, each clear of the ones before it (and of
   // background vehicles). Where the first agents leave no room for a later one, the reference would retry
   // forever; here the whole placement starts over, a bounded number of times.
+  std::vector<SpawnRecord> spawns;
   for (int attempt = 0;; ++attempt) {
     std::vector<Vec2> occupied;
     for (const BackgroundVehicle& b : sim_->background()) occupied.push_back(b.box.center_world);
     try {
+      spawns.clear();
       for (int i = 0; i < agentCount(); ++i) {
-        spawn(i, occupied);
+        spawns.push_back(spawn(i, occupied, SpawnReason::Reset));
         occupied.push_back(sim_->agentState(i).pose.position_world);
       }
       break;
@@ -89,6 +128,7 @@ const EnvStep& XpEnv::reset(std::uint64_t seed) {
   last_.collisions.agent_agent.assign(n, false);
   last_.collisions.agent_lane.assign(n, false);
   last_.collisions.agent_vehicle.assign(n, false);
+  last_.spawns = std::move(spawns);
   observeAll(last_);
   return last_;
 }
@@ -158,6 +198,7 @@ const EnvStep& XpEnv::step(const std::vector<CavCommand>& actions) {
     out.speeds[i] = s.speed();
     out.centerline_distances[i] = closest.distance;
     updateFeatures(i, closest, bounds);
+    ++book.steps_since_spawn;
     // The observation step logs this step's action: the next reward sees it as "latest".
     const double max_steer = def_.cosim.dynamics.vehicle.max_steering;
     book.steering_second_latest = book.steering_latest;
@@ -166,6 +207,10 @@ const EnvStep& XpEnv::step(const std::vector<CavCommand>& actions) {
 
   const bool any_collision = out.collisions.anyAgentAgent() || out.collisions.anyAgentLane() ||
                              out.collisions.anyAgentVehicle();
+  if (any_collision)
+    for (int i = 0; i < n; ++i)
+      if (out.collisions.agent_agent[i] || out.collisions.agent_lane[i] || out.collisions.agent_vehicle[i])
+        out.collision_records.push_back(collisionRecord(i, out.collisions));
   out.truncated = out.step >= def_.scenario.episode_steps - 1;
   out.done = out.truncated || (def_.scenario.rules == EpisodeRules::Training && any_collision);
 
@@ -177,9 +222,12 @@ const EnvStep& XpEnv::step(const std::vector<CavCommand>& actions) {
       const OrientedBox box = sim_->agentBox(i);
       const bool collided = out.collisions.agent_agent[i] || out.collisions.agent_lane[i] ||
                             out.collisions.agent_vehicle[i];
-      const bool boundary = agents_[i].tracker.touchesEntry(box) || agents_[i].tracker.touchesExit(box);
-      if (boundary || (def_.scenario.rules == EpisodeRules::Testing && collided)) {
-        spawn(i, occupiedExcept(i));
+      const bool entry = agents_[i].tracker.touchesEntry(box), exit = agents_[i].tracker.touchesExit(box);
+      const bool respawn_collided = def_.scenario.rules == EpisodeRules::Testing && collided;
+      if (entry || exit || respawn_collided) {
+        const SpawnReason why =
+            respawn_collided ? SpawnReason::Collision : (exit ? SpawnReason::Exit : SpawnReason::Entry);
+        out.spawns.push_back(spawn(i, occupiedExcept(i), why));
         out.respawned[i] = true;
       }
     }

@@ -34,6 +34,36 @@ struct EnvDef {
   bool stale_respawn_observation = false;
 };
 
+// Why an agent was placed: a full reset, or a re-spawn of one agent (SPEC §3.2) after a collision (testing
+// rules) or at its path's entry or exit.
+enum class SpawnReason { Reset, Collision, Entry, Exit };
+const char* spawnReasonName(SpawnReason r);  // "reset", "collision", "entry", "exit"
+
+struct SpawnRecord {
+  int agent = -1;
+  int path = -1;   // index into CoSimulation::paths()
+  int point = -1;  // centre-line point index it was placed at
+  SpawnReason reason = SpawnReason::Reset;
+  Vec2 position_world = Vec2::Zero();
+  double yaw = 0, speed = 0;
+};
+
+// The state of an agent in a collision, read right after the step and before any re-spawn (the reference's
+// events_ref_*.csv rows, so both can be compared event by event).
+struct CollisionRecord {
+  int agent = -1;
+  bool agent_agent = false, agent_lane = false, agent_vehicle = false;
+  Vec2 position_world = Vec2::Zero();
+  double yaw = 0, speed = 0;
+  int path = -1, spawn_point = -1;
+  SpawnReason spawn_reason = SpawnReason::Reset;
+  int steps_since_spawn = 0;  // steps since the spawn, this one included (1 = the first step after it)
+  int closest_index = 0;      // PathTracker::closest index ("nearest point ahead")
+  double s_along_path = 0;    // arc length of that centre point (m)
+  BoundaryDistances bounds;   // SPEC §4.4 idx 8/9 distances to the shared bounds (m)
+  double center_distance = 0; // to the centre line (m)
+};
+
 struct EnvStep {
   int step = 0;                              // steps since the last full reset
   ObservationMatrix observations;            // agents x 32, after this step (and after re-spawns, unless
@@ -45,6 +75,8 @@ struct EnvStep {
   CollisionReport collisions;                // of this step, before re-spawns
   std::vector<SumoCollision> sumo_collisions;
   std::vector<bool> respawned;               // agents re-spawned at the end of this step
+  std::vector<SpawnRecord> spawns;           // every placement of this step (or of the reset), in order
+  std::vector<CollisionRecord> collision_records;  // one per agent in a collision this step
   std::vector<double> speeds;                // |v| per agent after the step (before re-spawns)
   std::vector<double> centerline_distances;  // per agent after the step (before re-spawns)
   bool done = false;                         // the episode is over: call reset
@@ -71,9 +103,12 @@ class XpEnv {
     std::array<Vec2, 3> short_term_world;
     double steering_latest = 0, steering_second_latest = 0;  // logged actions (SPEC §5 one-step lag)
     EgoFeatures features;  // after the last step or spawn
+    SpawnRecord spawned;   // how it was placed last
+    int steps_since_spawn = 0;
   };
   void updateFeatures(int agent, const PathClosest& closest, const BoundaryDistances& bounds);
-  void spawn(int agent, const std::vector<Vec2>& occupied);
+  SpawnRecord spawn(int agent, const std::vector<Vec2>& occupied, SpawnReason reason);
+  CollisionRecord collisionRecord(int agent, const CollisionReport& c) const;
   std::vector<VehicleView> worldVehicles() const;
   void observeAll(EnvStep& out);
   std::vector<Vec2> occupiedExcept(int agent) const;

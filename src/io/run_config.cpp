@@ -117,12 +117,16 @@ const std::vector<Setting>& settings() {
        [](RunConfig& c, const std::string& v) { return setCount(c.agents, v, 1, "agents"); }},
       {"steps", "N", "control steps of 50 ms (default 1200)",
        [](RunConfig& c, const std::string& v) { return setCount(c.steps, v, 1, "steps"); }},
-      {"seed", "N", "run seed (default 0)",
+      {"seed", "N", "run seed, 0 .. 2^64-1 (default 0)",
        [](RunConfig& c, const std::string& v) {
-         long long n = 0;
-         if (!parseInt(v, 0, std::numeric_limits<int>::max(), n))
-           return "--seed '" + v + "': expected an integer >= 0";
-         c.seed = static_cast<std::uint64_t>(n);
+         std::size_t used = 0;
+         try {
+           if (v.empty() || v[0] == '-' || v[0] == '+') throw std::invalid_argument(v);
+           c.seed = std::stoull(v, &used);
+         } catch (const std::exception&) {
+           used = 0;
+         }
+         if (used == 0 || used != v.size()) return "--seed '" + v + "': expected an integer in [0, 2^64)";
          return std::string();
        }},
       {"controller", "NAME", "a model: m1 XP-MARL (default), m2 MAPPO, m3 opponent modelling, m4 random priorities, m5 communication noise; or rule (rule-based baseline)",
@@ -145,6 +149,8 @@ const std::vector<Setting>& settings() {
        [](RunConfig& c, const std::string&) { c.noise_reference_layout = true; return std::string(); }},
       {"obs-output", "FILE", "per-step observations of every agent as JSON lines",
        [](RunConfig& c, const std::string& v) { c.obs_output = v; return std::string(); }},
+      {"events-output", "FILE", "CSV of every spawn and every agent in a collision (position, path, bounds, actions)",
+       [](RunConfig& c, const std::string& v) { c.events_output = v; return std::string(); }},
       {"background", "N", "SUMO-driven vehicles on the same net (default 0)",
        [](RunConfig& c, const std::string& v) { return setCount(c.background, v, 0, "background"); }},
       {"fcd-output", "FILE", "SUMO floating car data (positions with 6 decimals)",
@@ -284,6 +290,7 @@ void validate(RunConfig& c, std::vector<std::string>& problems) {
     checkReadableFile("--policy", c.policy, problems);
   }
   if (!c.obs_output.empty()) checkOutputFile("--obs-output", c.obs_output, problems);
+  if (!c.events_output.empty()) checkOutputFile("--events-output", c.events_output, problems);
   // With a scenario the files come from it (checked when it is loaded), unless given here.
   if (c.scenario.empty()) {
     if (c.net.empty() && !remote) {
@@ -409,6 +416,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"policy", c.policy},
                         {"models_dir", c.models_dir},
                         {"obs_output", c.obs_output},
+                        {"events_output", c.events_output},
                         {"sequential", c.sequential},
                         {"sample_actions", c.sample_actions},
                         {"stale_respawn_observation", c.stale_respawn_observation},

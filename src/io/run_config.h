@@ -33,6 +33,7 @@ struct RunConfig {
                                          // not given: <models_dir>/<controller>.pt, the shipped trained policy
   std::string models_dir = defaultModelsDir();
   std::string obs_output;                // JSON lines: step, agent, rank, observation
+  std::string events_output;             // CSV: every spawn and every agent in a collision, one row each
   bool sequential = false;               // one policy pass per agent instead of one per dependency level
   bool sample_actions = false;           // m1..m5: sample actions/scores (seeded) instead of the mode
   bool stale_respawn_observation = false; // the reference's order: observe before re-spawns (SPEC §9.2)

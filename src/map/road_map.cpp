@@ -78,9 +78,12 @@ RoadMap RoadMap::build(std::vector<LaneData> lanes,
       return map.lanes_[a].index_on_edge < map.lanes_[b].index_on_edge;
     });
 
-  // Corridor keys: ordinary lanes by road group (or edge); internal lanes by (from corridor, to corridor,
-  // position in the chain of internal lanes of that connection).
+  // Corridor keys: ordinary lanes by road group (or edge); the internal lanes of a connection by (from
+  // corridor, to corridor). A connection is one unit however many internal lanes SUMO split it into (netconvert
+  // splits long left turns at an internal junction): its lanes share the bounds of the whole connection.
   std::vector<std::string> key(map.lanes_.size());
+  std::vector<int> connection_of(map.lanes_.size(), -1);
+  std::vector<std::vector<int>> connections;
   std::map<std::string, std::string> group_of_edge;
   for (std::size_t i = 0; i < map.lanes_.size(); ++i) {
     const MapLane& lane = map.lanes_[i];
@@ -96,42 +99,63 @@ RoadMap RoadMap::build(std::vector<LaneData> lanes,
       if (link.via_lane.empty()) continue;
       auto to = map.index_.find(link.to_lane);
       if (to == map.index_.end()) continue;
-      std::vector<int> chain = map.internalChain(link.via_lane);
-      for (std::size_t k = 0; k < chain.size(); ++k)
-        if (key[chain[k]].empty()) key[chain[k]] = key[i] + ">" + key[to->second] + "#" + std::to_string(k);
+      std::vector<int> chain;
+      for (int l : map.internalChain(link.via_lane))
+        if (key[l].empty()) chain.push_back(l);
+      if (chain.empty()) continue;
+      for (int l : chain) {
+        key[l] = key[i] + ">" + key[to->second];
+        connection_of[l] = static_cast<int>(connections.size());
+      }
+      connections.push_back(std::move(chain));
     }
   }
+  // The units a corridor is made of: an ordinary lane, or a whole connection, with its joined centre line.
+  struct Unit {
+    std::vector<int> lanes;
+    Polyline center;
+    double width = 0;
+  };
+  std::vector<std::vector<Unit>> units;
   std::map<std::string, int> corridor_of_key;
   for (std::size_t i = 0; i < map.lanes_.size(); ++i) {
-    std::string k = key[i].empty() ? "lane:" + map.lanes_[i].id : key[i];
-    auto [it, fresh] = corridor_of_key.emplace(k, static_cast<int>(map.corridors_.size()));
-    if (fresh) map.corridors_.emplace_back();
-    map.corridors_[it->second].lanes_left_to_right.push_back(static_cast<int>(i));
-    map.lanes_[i].corridor = it->second;
-  }
-  for (RoadCorridor& c : map.corridors_) {
-    const Polyline& ref = map.lanes_[c.lanes_left_to_right.front()].center_world;
-    std::vector<std::pair<double, int>> order;
-    for (int l : c.lanes_left_to_right) order.push_back({-meanLateralOffset(ref, map.lanes_[l].center_world), l});
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t k = 0; k < order.size(); ++k) c.lanes_left_to_right[k] = order[k].second;
+    const int c = connection_of[i];
+    if (c >= 0 && connections[c].front() != static_cast<int>(i)) continue;  // listed with its connection
+    const std::string k = key[i].empty() ? "lane:" + map.lanes_[i].id : key[i];
+    auto [it, fresh] = corridor_of_key.emplace(k, static_cast<int>(units.size()));
+    if (fresh) units.emplace_back();
+    Unit u;
+    u.lanes = c >= 0 ? connections[c] : std::vector<int>{static_cast<int>(i)};
+    std::vector<Polyline> parts;
+    for (int l : u.lanes) parts.push_back(map.lanes_[l].center_world);
+    u.center = Polyline::concatenate(parts, kDedupTolerance);
+    u.width = map.lanes_[i].width;
+    units[it->second].push_back(std::move(u));
   }
   map.left_bounds_.resize(map.lanes_.size());
   map.right_bounds_.resize(map.lanes_.size());
-  for (const RoadCorridor& c : map.corridors_) {
-    const MapLane& leftmost = map.lanes_[c.lanes_left_to_right.front()];
-    const MapLane& rightmost = map.lanes_[c.lanes_left_to_right.back()];
-    // A zero-length lane (SUMO makes some at straight joints) has its bounds on its single point.
-    auto side = [](const MapLane& lane, double lateral) {
-      return lane.center_world.length() > 1e-9 ? lane.center_world.offset(lateral) : lane.center_world;
+  map.corridors_.resize(units.size());
+  for (std::size_t c = 0; c < units.size(); ++c) {
+    std::vector<Unit>& us = units[c];
+    const Polyline ref = us.front().center;
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t k = 0; k < us.size(); ++k) order.push_back({-meanLateralOffset(ref, us[k].center), k});
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    const Unit& leftmost = us[order.front().second];
+    const Unit& rightmost = us[order.back().second];
+    // A zero-length unit (SUMO makes some at straight joints) has its bounds on its single point.
+    auto side = [](const Unit& u, double lateral) {
+      return u.center.length() > 1e-9 ? u.center.offset(lateral) : u.center;
     };
-    Polyline left = side(leftmost, leftmost.width / 2);
-    Polyline right = side(rightmost, -rightmost.width / 2);
-    for (int l : c.lanes_left_to_right) {
-      map.left_bounds_[l] = left;
-      map.right_bounds_[l] = right;
-    }
+    const Polyline left = side(leftmost, leftmost.width / 2);
+    const Polyline right = side(rightmost, -rightmost.width / 2);
+    for (const auto& [offset, k] : order)
+      for (int l : us[k].lanes) {
+        map.corridors_[c].lanes_left_to_right.push_back(l);
+        map.lanes_[l].corridor = static_cast<int>(c);
+        map.left_bounds_[l] = left;
+        map.right_bounds_[l] = right;
+      }
   }
   return map;
 }
@@ -204,15 +228,21 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
 
   std::vector<int> sequence;      // every lane in driving order, internal ones included
   std::vector<int> sequence_edge;  // the route edge each belongs to (internal lanes: the edge before them)
+  std::vector<bool> continues_connection;  // an internal lane after another of the same connection
   for (std::size_t k = 0; k < chosen.size(); ++k) {
     sequence.push_back(chosen[k]);
     sequence_edge.push_back(static_cast<int>(k));
+    continues_connection.push_back(false);
     const LaneLink* next = k + 1 < chosen.size() ? links[k] : closing;
-    if (next && !next->via_lane.empty())
+    if (next && !next->via_lane.empty()) {
+      bool first = true;
       for (int l : internalChain(next->via_lane)) {
         sequence.push_back(l);
         sequence_edge.push_back(static_cast<int>(k));
+        continues_connection.push_back(!first);
+        first = false;
       }
+    }
   }
   // Centre line and spans together: a span runs from where its lane's first point lands on the joined
   // centre line to its lane's last point, so straight jumps between lanes that do not touch count too.
@@ -224,6 +254,7 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
   };
   std::vector<std::pair<std::size_t, std::size_t>> span_points;  // first/last point index per lane
   std::vector<int> span_lanes, span_edges;
+  bool bounds_of_connection_added = false;
   for (std::size_t q = 0; q < sequence.size(); ++q) {
     const int l = sequence[q];
     // A junction lane of (almost) no length, as at the joints of consecutive lanes, adds nothing to the
@@ -234,6 +265,9 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
     span_points.push_back({first, center.size() - 1});
     span_lanes.push_back(l);
     span_edges.push_back(sequence_edge[q]);
+    // The lanes of one connection share its whole bounds: add them once.
+    if (continues_connection[q] && bounds_of_connection_added) continue;
+    bounds_of_connection_added = lanes_[l].internal;
     lefts.push_back(left_bounds_[l]);
     rights.push_back(right_bounds_[l]);
   }

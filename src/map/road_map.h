@@ -3,7 +3,8 @@
 // lines and widths, links, drivable corridors, and reference paths for routes.
 // A corridor is a set of side-by-side lanes one may drive across (SPEC §1.4 "road groups"): the lanes of
 // edges that share the edge parameter "xpmarl.road_group", otherwise the lanes of one edge; for
-// junction-internal lanes, the internal lanes that lead from one corridor to the same other corridor.
+// junction-internal lanes, the connections that lead from one corridor to the same other corridor. A
+// connection is one unit however many internal lanes SUMO split it into: its lanes share its whole bounds.
 // A lane's shared left (right) bound is the left (right) edge of the leftmost (rightmost) lane of its corridor.
 #include <functional>
 #include <string>

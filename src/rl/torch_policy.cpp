@@ -129,6 +129,7 @@ struct TorchDecisionPolicy::State {
   at::Generator generator;
   int n = 0;
   at::Tensor noise;  // [n, 2] standard normals of this step
+  std::vector<float> latents;
 };
 
 TorchDecisionPolicy::TorchDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed)
@@ -144,7 +145,10 @@ int TorchDecisionPolicy::observationSize() const { return state_->actor->obsDim(
 void TorchDecisionPolicy::beginStep(int n_agents) {
   state_->n = n_agents;
   if (state_->sample) state_->noise = at::randn({n_agents, kActionDims}, state_->generator, at::kFloat);
+  state_->latents.assign(static_cast<std::size_t>(n_agents) * kActionDims, 0.f);
 }
+
+const std::vector<float>& TorchDecisionPolicy::latents() const { return state_->latents; }
 
 Eigen::MatrixX2d TorchDecisionPolicy::act(const ObservationBatch& rows, const std::vector<int>& agents) {
   State& s = *state_;
@@ -156,12 +160,17 @@ Eigen::MatrixX2d TorchDecisionPolicy::act(const ObservationBatch& rows, const st
   const NormalParams params = s.actor->forward(agentBatch(rows, agents, s.n, s.actor->obsDim()));
   at::Tensor z = params.loc;
   if (s.sample) z = params.loc + params.scale * s.noise;
+  z = z.contiguous();
   const at::Tensor action = TanhNormal(params.loc, params.scale, s.box).toAction(z).contiguous();
   const float* a = action.data_ptr<float>();
+  const float* zp = z.data_ptr<float>();
   Eigen::MatrixX2d out(static_cast<long>(agents.size()), 2);
   for (std::size_t k = 0; k < agents.size(); ++k) {
-    out(static_cast<long>(k), 0) = a[agents[k] * 2];
-    out(static_cast<long>(k), 1) = a[agents[k] * 2 + 1];
+    const int i = agents[k];
+    out(static_cast<long>(k), 0) = a[i * 2];
+    out(static_cast<long>(k), 1) = a[i * 2 + 1];
+    s.latents[i * 2] = zp[i * 2];
+    s.latents[i * 2 + 1] = zp[i * 2 + 1];
   }
   return out;
 }
@@ -171,6 +180,7 @@ struct TorchPriorityPolicy::State {
   ActionBox box;
   bool sample = false;
   at::Generator generator;
+  std::vector<float> latents;
 };
 
 TorchPriorityPolicy::TorchPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed)
@@ -194,10 +204,14 @@ std::vector<double> TorchPriorityPolicy::scores(const ObservationBatch& observat
       s.actor->forward(agentBatch(observations, all, static_cast<int>(observations.rows()), s.actor->obsDim()));
   at::Tensor z = params.loc;
   if (s.sample) z = params.loc + params.scale * at::randn(params.loc.sizes(), s.generator, at::kFloat);
+  z = z.contiguous();
+  s.latents.assign(z.data_ptr<float>(), z.data_ptr<float>() + observations.rows());
   const at::Tensor score = TanhNormal(params.loc, params.scale, s.box).toAction(z).contiguous();
   const float* p = score.data_ptr<float>();
   return std::vector<double>(p, p + observations.rows());
 }
+
+const std::vector<float>& TorchPriorityPolicy::latents() const { return state_->latents; }
 
 void useTorchThreads(int n) { configureTorchThreads(n); }
 

@@ -53,8 +53,11 @@ class TorchDecisionPolicy final : public DecisionPolicy {
   TorchDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed);
   int observationSize() const override;
   // Fixes this step's batch (n agents) and, when sampling, draws each agent's noise.
-  void beginStep(int n_agents);
+  void beginStep(int n_agents) override;
   Eigen::MatrixX2d act(const ObservationBatch& rows, const std::vector<int>& agents) override;
+  // [n_agents * 2] pre-tanh latents of this step's actions (the last pass that served each agent), agent-major:
+  // what training stores to evaluate log-probabilities exactly.
+  const std::vector<float>& latents() const;
 
  private:
   struct State;
@@ -66,6 +69,7 @@ class TorchPriorityPolicy final : public PriorityPolicy {
   TorchPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed);  // throws if the set has none
   int observationSize() const override;
   std::vector<double> scores(const ObservationBatch& observations) override;
+  const std::vector<float>& latents() const;  // [n_agents] pre-tanh latents of the last scores
 
  private:
   struct State;

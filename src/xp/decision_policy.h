@@ -22,6 +22,10 @@ class DecisionPolicy {
   // Width of an observation row (36 for the XP-MARL decision policy, SPEC §4.4).
   virtual int observationSize() const = 0;
 
+  // Called once per step, before any act(), with the step's agent count: a stochastic policy draws its
+  // per-agent noise here.
+  virtual void beginStep(int /*n_agents*/) {}
+
   // rows: the observations of the agents listed in `agents` (agent indices), row k belongs to agents[k].
   // Returns one [speed (m/s), steering (rad)] row per listed agent, in raw action units.
   virtual Eigen::MatrixX2d act(const ObservationBatch& rows, const std::vector<int>& agents) = 0;
