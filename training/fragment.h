@@ -19,6 +19,7 @@ struct EpisodeStat {
   double mean_agent_return = 0;  // per-agent reward summed over the episode, averaged over the agents
   bool collided = false;         // ended by a collision (A-A, A-L or with a background vehicle)
   int length = 0;                // env-steps
+  bool played_on = false;        // ran past the fragment's end (those steps are not in the fragment)
 };
 
 struct Fragment {
@@ -30,7 +31,7 @@ struct Fragment {
   std::vector<std::uint8_t> terminated, truncated;
   std::vector<int> bootstrap_steps;                       // steps with truncated = 1
   std::vector<float> bootstrap_decision_obs, bootstrap_priority_obs;  // [bootstraps, agents, width]
-  std::vector<EpisodeStat> episodes;                      // episodes that ended inside this fragment
+  std::vector<EpisodeStat> episodes;                      // every episode that started in this fragment
 };
 
 }  // namespace xpmarl

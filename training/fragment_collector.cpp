@@ -38,6 +38,8 @@ std::uint64_t fragmentSeed(std::uint64_t run_seed, int iteration, int index) {
 EnvDef trainingEnvDef(const TrainConfig& config) {
   EnvDef def;
   def.scenario = loadScenario(config.scenario, XPMARL_SCENARIO_DIR);
+  def.stale_respawn_observation = config.stale_respawn_observation;
+  def.steering_log_across_spawns = config.steering_log_across_spawns;
   return def;
 }
 
@@ -130,6 +132,30 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
       m.env.reset(episodeSeed(seed, ++episode));
       std::fill(ret.begin(), ret.end(), 0.0);
       length = 0;
+    }
+  }
+  // The episode still running at the fragment's end is played to its end, for the episode statistics only (no
+  // step of it is trained on): every episode that starts in a fragment is counted once, as the reference's
+  // envs, carried across iterations, count every episode in the iteration it ends in. Counting only the
+  // episodes that end inside the fragment would leave out the long ones.
+  if (!m.env.last().done) {
+    for (bool done = false; !done;) {
+      const EnvStep& before = m.env.last();
+      const Decision d = act.pipeline.decide(before.observations, before.neighbours);
+      std::vector<CavCommand> actions(n);
+      for (int i = 0; i < n; ++i) actions[i] = {d.actions(i, 0), d.actions(i, 1)};
+      const EnvStep& s = m.env.step(actions);
+      ++length;
+      for (int i = 0; i < n; ++i) ret[i] += s.rewards[i];
+      done = s.done;
+      if (done) {
+        EpisodeStat e;
+        for (double r : ret) e.mean_agent_return += r / n;
+        e.collided = s.collisions.anyAgentAgent() || s.collisions.anyAgentLane() || s.collisions.anyAgentVehicle();
+        e.length = length;
+        e.played_on = true;
+        f.episodes.push_back(e);
+      }
     }
   }
   return f;

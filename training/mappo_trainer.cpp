@@ -127,6 +127,31 @@ struct MappoTrainer::Impl {
       priority_opt = std::make_unique<PpoOptimizer>(parametersOf({w.priority.get(), priority_critic.get()}), pc);
     }
     generator = makeTorchGenerator(deriveSeed(c.seed, {0x7570646174ULL}));
+    if (!c.initial_policy.empty()) startFrom(c.initial_policy);
+  }
+
+  // The actors start from a policy file; its architecture must be this run's.
+  void startFrom(const std::string& file) {
+    PolicySet start = PolicySet::load(file);
+    PolicyWeights& w = policies.weights();
+    auto copy = [&](ActorNet& into, ActorNet& from, const char* which) {
+      torch::NoGradGuard no_grad;
+      auto dst = into->named_parameters();
+      auto src = from->named_parameters();
+      for (const auto& p : dst) {
+        const at::Tensor* t = src.find(p.key());
+        if (!t || !t->sizes().equals(p.value().sizes()))
+          throw Error("initial policy '" + file + "': its " + which + " actor does not fit this run's network ('" +
+                      p.key() + "')");
+        p.value().copy_(*t);
+      }
+    };
+    copy(w.decision, start.weights().decision, "decision");
+    if (usesPriorityPolicy(config.variant())) {
+      if (start.weights().priority.is_empty())
+        throw Error("initial policy '" + file + "': " + modelVariantName(config.variant()) + " needs a priority actor");
+      copy(w.priority, start.weights().priority, "priority");
+    }
   }
 
   // GAE for one stage. obs [F, L, n, W]; boot_obs [B, n, W] at the truncated steps in (fragment, step) order.
@@ -224,7 +249,11 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
     auto [adv, vt] = m.gae(critic, obs, boot, batch, rewards, terminated, truncated);
     torch::NoGradGuard no_grad;
     const NormalParams p = actor->forward(obs);
-    d.logp_old = TanhNormal(p.loc, p.scale, box).logProbOfLatent(z).reshape({N, n});
+    const TanhNormal dist(p.loc, p.scale, box);
+    // The reference evaluates log-probs at the stored squashed action (atanh of the clamped action, in float32):
+    // a latent beyond the clamp (|z| > 7.25) counts as the clamp.
+    if (m.config.logprob_from_action) z = dist.toLatent(dist.toAction(z));
+    d.logp_old = dist.logProbOfLatent(z).reshape({N, n});
     d.obs = obs.reshape({N, n, obs.size(-1)});
     d.z = z.reshape({N, n, z.size(-1)});
     d.advantages = adv.reshape({N, n});
@@ -276,6 +305,7 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
     }
   }
   for (StageStats* s : {&stats.decision, &stats.priority}) {
+    if (steps == 0) break;  // ppo.epochs 0: collect only
     s->objective /= steps;
     s->critic /= steps;
     s->entropy /= steps;

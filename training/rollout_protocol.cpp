@@ -156,7 +156,7 @@ std::string encodeFragment(const Fragment& f) {
   w.put<std::uint32_t>(static_cast<std::uint32_t>(f.episodes.size()));
   for (const EpisodeStat& e : f.episodes) {
     w.put(e.mean_agent_return);
-    w.put<std::uint8_t>(e.collided ? 1 : 0);
+    w.put<std::uint8_t>((e.collided ? 1 : 0) | (e.played_on ? 2 : 0));
     w.put<std::int32_t>(e.length);
   }
   return w.out;
@@ -187,13 +187,17 @@ Fragment decodeFragment(const std::string& p) {
   f.bootstrap_decision_obs = r.array<float>("bootstrap_decision_obs");
   f.bootstrap_priority_obs = r.array<float>("bootstrap_priority_obs");
   const std::uint32_t episodes = r.get<std::uint32_t>("episodes");
-  if (episodes > static_cast<std::uint32_t>(f.steps)) throw ProtocolError("fragment: more episodes than steps");
+  // At most one episode per step, plus the one played on past the end.
+  if (episodes > static_cast<std::uint32_t>(f.steps) + 1) throw ProtocolError("fragment: more episodes than steps");
   for (std::uint32_t i = 0; i < episodes; ++i) {
     EpisodeStat e;
     e.mean_agent_return = r.get<double>("episode");
-    e.collided = r.get<std::uint8_t>("episode") != 0;
+    const std::uint8_t flags = r.get<std::uint8_t>("episode");
+    e.collided = (flags & 1) != 0;
+    e.played_on = (flags & 2) != 0;
     e.length = r.get<std::int32_t>("episode");
-    if (!std::isfinite(e.mean_agent_return) || e.length < 1 || e.length > f.steps)
+    if (!std::isfinite(e.mean_agent_return) || e.length < 1 || flags > 3 || (!e.played_on && e.length > f.steps) ||
+        e.length > 100000)
       throw ProtocolError("fragment: implausible episode record");
     f.episodes.push_back(e);
   }

@@ -11,6 +11,11 @@ namespace xpmarl {
 namespace {
 
 const std::set<std::string> kKeys = {"model",
+                                     "training_mode",
+                                     "initial_policy",
+                                     "logprob_from_action",
+                                     "stale_respawn_observation",
+                                     "steering_log_across_spawns",
                                      "scenario",
                                      "seed",
                                      "frames_per_iteration",
@@ -78,11 +83,30 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
   }
   readInt(j, where, "frames_per_iteration", c.frames_per_iteration, 1, bad);
   readInt(j, where, "fragment_steps", c.fragment_steps, 2, bad);
+  readString(j, where, "training_mode", c.training_mode, bad);
+  if (c.training_mode == "reference") {
+    c.reference_shared_advantage = true;
+    c.bootstrap_time_limit = false;
+    c.logprob_from_action = true;
+    c.stale_respawn_observation = true;
+    c.steering_log_across_spawns = true;
+  } else if (c.training_mode != "clean") {
+    bad.push_back(key(where, "training_mode") + " must be 'reference' or 'clean' (got '" + c.training_mode + "')");
+  }
   readBool(j, where, "reference_shared_advantage", c.reference_shared_advantage, bad);
   readBool(j, where, "bootstrap_time_limit", c.bootstrap_time_limit, bad);
+  readBool(j, where, "logprob_from_action", c.logprob_from_action, bad);
+  readBool(j, where, "stale_respawn_observation", c.stale_respawn_observation, bad);
+  readBool(j, where, "steering_log_across_spawns", c.steering_log_across_spawns, bad);
   readInt(j, where, "checkpoint_every", c.checkpoint_every, 1, bad);
   readInt(j, where, "torch_threads", c.torch_threads, 1, bad);
   readBool(j, where, "noise_reference_layout", c.noise_reference_layout, bad);
+  if (j.contains("initial_policy")) {  // "" (fresh networks) is a valid value here
+    if (!j.at("initial_policy").is_string())
+      bad.push_back(key(where, "initial_policy") + " must be a string (a policy file, or \"\")");
+    else
+      c.initial_policy = j.at("initial_policy").get<std::string>();
+  }
   for (const char* section : {"ppo", "network"}) {
     if (!j.contains(section)) continue;
     try {
@@ -126,7 +150,12 @@ nlohmann::json toJson(const TrainConfig& c) {
           {"seed", c.seed},
           {"frames_per_iteration", c.frames_per_iteration},
           {"fragment_steps", c.fragment_steps},
+          {"training_mode", c.training_mode},
+          {"initial_policy", c.initial_policy},
           {"reference_shared_advantage", c.reference_shared_advantage},
+          {"logprob_from_action", c.logprob_from_action},
+          {"stale_respawn_observation", c.stale_respawn_observation},
+          {"steering_log_across_spawns", c.steering_log_across_spawns},
           {"bootstrap_time_limit", c.bootstrap_time_limit},
           {"checkpoint_every", c.checkpoint_every},
           {"torch_threads", c.torch_threads},

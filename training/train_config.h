@@ -23,11 +23,23 @@ struct TrainConfig {
   std::uint64_t seed = 0;                      // run seed: network init, minibatch order, every fragment
   int frames_per_iteration = 4096;             // env-steps per iteration (each carries all agents)
   int fragment_steps = 128;                    // env-steps per fragment (SPEC §7.2: 32 envs x 128)
-  bool reference_shared_advantage = false;     // SPEC §7.3 reference behaviour (see train_config.cpp)
-  bool bootstrap_time_limit = true;            // time-limit ends bootstrap V(s_T) (clean); false: terminated
+  // "reference": follow SigmaRL 1.2.0 / TorchRL 0.2.1 wherever the parity audit found a difference
+  // (docs/TRAINING-PARITY.md); "clean": our own choices. The mode sets the five switches below; a switch given
+  // in the file overrides it (for ablations).
+  std::string training_mode = "clean";
+  bool reference_shared_advantage = false;     // both actors on the priority critic's advantage, constant
+                                               // priority lr (SPEC §7.3); reference: true
+  bool bootstrap_time_limit = true;            // time-limit ends bootstrap V(s_T); reference: false (terminated)
+  bool logprob_from_action = false;            // log-probs at atanh(clamp(stored action)) as TorchRL's
+                                               // TanhNormal computes them; clean: at the stored latent
+  bool stale_respawn_observation = false;      // a re-spawned agent acts once on its pre-reset observation
+  bool steering_log_across_spawns = false;     // the steering-change log survives spawns (EnvDef)
   int checkpoint_every = 10;                   // iterations between checkpoints (also on a new best)
   int torch_threads = 2;                       // LibTorch intra-op threads of the learner
   bool noise_reference_layout = false;         // M5: the reference's noise layout quirk (SPEC §7.5)
+  std::string initial_policy;                  // a policy file the actors start from (e.g. an imported SigmaRL
+                                               // policy); empty: fresh networks from the seed. With
+                                               // ppo.epochs 0 a run only measures the policy's episodes.
   PpoConfig ppo;
   NetworkConfig network;
 

@@ -29,7 +29,7 @@ namespace {
 
 constexpr int kCheckpointsKept = 2;
 const char* kCsvHeader =
-    "iteration,frames,episodes,mean_episode_reward,collision_rate,mean_episode_length,"
+    "iteration,frames,episodes,mean_episode_reward,collision_rate,mean_episode_length,mean_episode_reward_inside,"
     "decision_objective,decision_critic,decision_entropy,decision_grad_norm,"
     "priority_objective,priority_critic,priority_entropy,priority_grad_norm,"
     "decision_lr,priority_lr,rollout_seconds,update_seconds,seconds,frames_per_second";
@@ -42,22 +42,29 @@ struct Best {
 struct BatchStats {
   int episodes = 0;
   double mean_reward = 0, collision_rate = 0, mean_length = 0;
+  double mean_reward_inside = 0;  // episodes that ended inside their fragment only (biased short: not selected on)
 };
 
 BatchStats summarise(const std::vector<Fragment>& batch) {
   BatchStats s;
+  int inside = 0;
   for (const Fragment& f : batch)
     for (const EpisodeStat& e : f.episodes) {
       ++s.episodes;
       s.mean_reward += e.mean_agent_return;
       s.collision_rate += e.collided ? 1.0 : 0.0;
       s.mean_length += e.length;
+      if (!e.played_on) {
+        ++inside;
+        s.mean_reward_inside += e.mean_agent_return;
+      }
     }
   if (s.episodes > 0) {
     s.mean_reward /= s.episodes;
     s.collision_rate /= s.episodes;
     s.mean_length /= s.episodes;
   }
+  if (inside > 0) s.mean_reward_inside /= inside;
   return s;
 }
 
@@ -202,7 +209,8 @@ class Run {
       ++done_here;
       const double fps = cfg_.frames_per_iteration / iter_s;
       csv << k << "," << static_cast<std::int64_t>(k + 1) * cfg_.frames_per_iteration << "," << st.episodes << ","
-          << st.mean_reward << "," << st.collision_rate << "," << st.mean_length << "," << u.decision.objective
+          << st.mean_reward << "," << st.collision_rate << "," << st.mean_length << "," << st.mean_reward_inside << ","
+          << u.decision.objective
           << "," << u.decision.critic << "," << u.decision.entropy << "," << u.decision.grad_norm << ","
           << u.priority.objective << "," << u.priority.critic << "," << u.priority.entropy << ","
           << u.priority.grad_norm << "," << lr_d << "," << lr_p << "," << rollout_s << "," << u.seconds << ","

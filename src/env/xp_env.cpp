@@ -54,7 +54,12 @@ SpawnRecord XpEnv::spawn(int agent, const std::vector<Vec2>& occupied, SpawnReas
   const SpawnRecord record{agent, s.path, s.point, reason, s.state.pose.position_world, s.state.pose.yaw,
                            s.state.speed()};
   AgentBook book{tracker, tracker.shortTermPoints(c.index), 0.0, 0.0, {}, record, 0};
-  if (agent < static_cast<int>(agents_.size()))
+  const bool known = agent < static_cast<int>(agents_.size());
+  if (known && def_.steering_log_across_spawns) {
+    book.steering_latest = agents_[agent].steering_latest;
+    book.steering_second_latest = agents_[agent].steering_second_latest;
+  }
+  if (known)
     agents_[agent] = std::move(book);
   else
     agents_.push_back(std::move(book));
@@ -119,6 +124,8 @@ const EnvStep& XpEnv::reset(std::uint64_t seed) {
                     " attempts (too many agents for this map)");
     }
   }
+  if (def_.steering_log_across_spawns)
+    for (AgentBook& book : agents_) book.steering_second_latest = book.steering_latest;
   started_ = true;
   last_ = EnvStep{};
   const int n = agentCount();

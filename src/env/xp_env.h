@@ -32,6 +32,11 @@ struct EnvDef {
   // The reference's step order (SPEC §9.2): observations are computed before the re-spawns of the step, so
   // a re-spawned agent (and every agent looking at it) acts once on the pre-reset state. Off: after them.
   bool stale_respawn_observation = false;
+  // The reference's log of past steering actions (SPEC §5 steering-change term), which no reset clears: a
+  // re-spawned agent's first steering change is taken against its previous life's last action, and a full
+  // reset logs the last actions once more (TorchRL's VmasEnv re-observes on reset), so the first step of an
+  // episode has no steering change. Off: the log starts at zero with every spawn.
+  bool steering_log_across_spawns = false;
 };
 
 // Why an agent was placed: a full reset, or a re-spawn of one agent (SPEC §3.2) after a collision (testing

@@ -115,7 +115,7 @@ std::vector<std::string> problems(const PpoConfig& c) {
   if (!positiveFinite(c.lr_start)) p.push_back("'lr_start' must be > 0");
   if (!(std::isfinite(c.lr_end) && c.lr_end >= 0)) p.push_back("'lr_end' must be >= 0");
   if (c.iterations < 1) p.push_back("'iterations' must be >= 1");
-  if (c.epochs < 1) p.push_back("'epochs' must be >= 1");
+  if (c.epochs < 0) p.push_back("'epochs' must be >= 0 (0: collect only, no update)");
   if (c.minibatch < 1) p.push_back("'minibatch' must be >= 1");
   if (!(c.clip > 0 && c.clip < 1)) p.push_back("'clip' must be in (0, 1)");
   if (!(c.gamma >= 0 && c.gamma <= 1)) p.push_back("'gamma' must be in [0, 1]");

@@ -22,8 +22,8 @@ class DecisionPolicy {
   // Width of an observation row (36 for the XP-MARL decision policy, SPEC §4.4).
   virtual int observationSize() const = 0;
 
-  // Called once per step, before any act(), with the step's agent count: a stochastic policy draws its
-  // per-agent noise here.
+  // Called before the passes of a step (and again before M3's second pass), with the step's agent count: a
+  // stochastic policy draws its per-agent noise here.
   virtual void beginStep(int /*n_agents*/) {}
 
   // rows: the observations of the agents listed in `agents` (agent indices), row k belongs to agents[k].

@@ -30,6 +30,9 @@ PropagationResult actWithOpponentModeling(const ObservationBatch& base,
       r.observations(a, c) = tentative(j, 0);
       r.observations(a, c + 1) = tentative(j, 1);
     }
+  // The executed pass draws its own noise: the tentative actions model the neighbours' policy, not the very
+  // sample they will execute (the reference samples each pass afresh).
+  policy.beginStep(static_cast<int>(n));
   r.actions = policy.act(r.observations, agents);
   detail::checkPolicyAnswer(kWho, r.actions, agents.size());
   r.policy_passes = 2;

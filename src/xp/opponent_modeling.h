@@ -5,8 +5,8 @@
 //  pass 2: each agent's slots hold its neighbours' tentative actions (background / -1 -> zeros);
 //  the executed actions are pass 2's. policy_passes = 2 (0 for no agents), max_batch = n.
 // Whatever base holds in the 4 slots is ignored. Throws Error on inconsistent inputs (see action_propagator.h).
-// Note for stochastic policies: under the DecisionPolicy contract both passes of one step share the agent's
-// pre-drawn noise, whereas the reference samples twice; at evaluation (mode) this makes no difference.
+// Stochastic policies: the caller has called policy.beginStep(n) for pass 1; pass 2 calls it again, so the
+// executed actions are a fresh sample, as in the reference (which samples each pass). The mode is unaffected.
 #include <vector>
 
 #include "xp/action_propagator.h"

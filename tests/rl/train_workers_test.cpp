@@ -19,6 +19,8 @@
 #include <string>
 #include <thread>
 
+#include "rollout_protocol.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -161,7 +163,7 @@ TEST(TrainWorkers, BadFramesCloseOnlyThatConnection) {
   EXPECT_TRUE(sendAndExpectClose(port, header(5, 0xFFFFFFFFu)));
   EXPECT_TRUE(sendAndExpectClose(port, header(5, 4) + "abcd"));  // a fragment before any hello
   std::string hello = header(1, 8);
-  const std::uint32_t hv[2] = {1, 4242};
+  const std::uint32_t hv[2] = {xpmarl::kProtocolVersion, 4242};
   hello.append(reinterpret_cast<const char*>(hv), 8);
   EXPECT_TRUE(sendAndExpectClose(port, hello + header(5, 5) + "short"));  // a truncated fragment
   int status = 0;
