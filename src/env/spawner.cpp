@@ -32,7 +32,7 @@ Spawn Spawner::draw(const std::vector<ReferencePath>& paths, const std::vector<i
       if ((o - position).norm() < rule_.min_center_distance) clear = false;
     if (clear) return Spawn{path, k, spawnState(position, yaw, speed)};
   }
-  throw Error("cannot place another agent: no free spawn point after " + std::to_string(rule_.max_tries) +
+  throw PlacementError("cannot place another agent: no free spawn point after " + std::to_string(rule_.max_tries) +
               " tries (too many agents for this map, minimum spacing " +
               std::to_string(rule_.min_center_distance) + " m)");
 }

@@ -2,11 +2,13 @@
 // Initial states of agents (SPEC §3.1): a path drawn uniformly from the candidates, a centre-line point
 // index drawn uniformly from the scenario's range, the heading of that point's segment, and a speed
 // U[0, 1) * max_speed along it. A draw is rejected while its centre is closer than min_center_distance to
-// any occupied position; after max_tries rejections the map is declared full (Error), never an endless loop.
+// any occupied position; after max_tries rejections the map is declared full (PlacementError), never an endless
+// loop.
 #include <cstdint>
 #include <random>
 #include <vector>
 
+#include "geometry/error.h"
 #include "map/reference_path.h"
 #include "sim/cav_dynamics.h"
 
@@ -18,6 +20,11 @@ struct SpawnRule {
   double min_center_distance = 0.2147;  // 1.2 * diagonal of the 0.16 x 0.08 m box
   double max_speed = 1.0;
   int max_tries = 20000;
+};
+
+// No free spawn point within max_tries draws (the map is full): the one failure a caller may retry.
+struct PlacementError : Error {
+  using Error::Error;
 };
 
 struct Spawn {

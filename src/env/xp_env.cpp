@@ -106,7 +106,9 @@ const EnvStep& XpEnv::reset(std::uint64_t seed) {
   // Full reset (SPEC §3.1 step 4): agents placed in index order, each clear of the ones before it (and of
   // background vehicles). Where the first agents leave no room for a later one, the reference would retry
   // forever; here the whole placement starts over, a bounded number of times.
+  // Only a full map is retried; a SUMO error or anything else keeps its cause.
   std::vector<SpawnRecord> spawns;
+  std::size_t most_placed = 0;
   for (int attempt = 0;; ++attempt) {
     std::vector<Vec2> occupied;
     for (const BackgroundVehicle& b : sim_->background()) occupied.push_back(b.box.center_world);
@@ -117,11 +119,14 @@ const EnvStep& XpEnv::reset(std::uint64_t seed) {
         occupied.push_back(sim_->agentState(i).pose.position_world);
       }
       break;
-    } catch (const Error& e) {
+    } catch (const PlacementError&) {
+      most_placed = std::max(most_placed, spawns.size());
       if (attempt + 1 >= kPlacementAttempts)
-        throw Error("scenario '" + def_.scenario.name + "': cannot place " + std::to_string(agentCount()) +
-                    " agents with the minimum spacing after " + std::to_string(kPlacementAttempts) +
-                    " attempts (too many agents for this map)");
+        throw PlacementError("scenario '" + def_.scenario.name + "': cannot place " + std::to_string(agentCount()) +
+                             " agents " + std::to_string(std::lround(rule.min_center_distance * 1000)) +
+                             " mm apart and clear of " + std::to_string(sim_->background().size()) +
+                             " SUMO vehicles: at most " + std::to_string(most_placed) + " fitted in " +
+                             std::to_string(kPlacementAttempts) + " attempts (too many agents for this map)");
     }
   }
   if (def_.steering_log_across_spawns)

@@ -12,7 +12,8 @@ CoSimulation::CoSimulation(const CoSimulationDef& def)
   map_ = RoadMap::build(sumo.lanes(), [&](const std::string& edge) {
     return sumo.edgeParameter(edge, "xpmarl.road_group");
   });
-  route_ids_ = sumo.routeIds();
+  for (const std::string& id : sumo.routeIds())
+    if (id.empty() || id[0] != '!') route_ids_.push_back(id);
   std::sort(route_ids_.begin(), route_ids_.end());
   for (const std::string& id : route_ids_) paths_.push_back(map_.referencePath(id, sumo.routeEdges(id)));
   std::vector<std::string> types = sumo.vehicleTypeIds();
@@ -127,11 +128,15 @@ void CoSimulation::readBackground() {
     if (!arrived.count(id)) alive.push_back(id);
   background_ids_ = std::move(alive);
 
-  std::unordered_set<std::string> running;
-  for (const std::string& id : sumo_->vehicleIds()) running.insert(id);
+  // Every vehicle SUMO drives is in the world, wherever it came from: --background, the route files' vehicles,
+  // flows and trips, another TraCI client. Only the CAVs are ours.
+  std::unordered_set<std::string> cavs, own(background_ids_.begin(), background_ids_.end());
+  for (const Agent& a : agents_) cavs.insert(a.sumo_id);
   background_.clear();
-  for (const std::string& id : background_ids_) {
-    if (!running.count(id)) continue;  // loaded, waiting for insertion
+  running_own_background_ = 0;
+  for (const std::string& id : sumo_->vehicleIds()) {
+    if (cavs.count(id)) continue;
+    running_own_background_ += own.count(id);
     VehicleData v = sumo_->vehicle(id);
     Vec2 dir(std::cos(v.yaw), std::sin(v.yaw));
     background_.push_back({id, OrientedBox{v.front_world - 0.5 * v.length * dir, v.yaw, v.length, v.width},

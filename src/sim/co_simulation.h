@@ -26,7 +26,8 @@ struct CoSimulationDef {
   SumoConnectionDef sumo;
   CavDynamicsDef dynamics;
   std::string cav_type = "cpm_lab";         // SUMO vType of CAVs and background vehicles
-  int background_vehicles = 0;              // SUMO-driven vehicles kept on the net
+  int background_vehicles = 0;              // SUMO-driven vehicles of ours kept on the net (on the CAV paths'
+                                            // routes), besides whatever the route files drive
   std::uint64_t seed = 0;                   // background route choice
 };
 
@@ -55,7 +56,8 @@ class CoSimulation {
 
   SumoBridge& sumo() { return *sumo_; }
   const RoadMap& map() const { return map_; }
-  // One path per route loaded from the route files, in route-id order.
+  // One path per named route of the route files (<route id=...>), in route-id order: the CAVs' reference
+  // paths. The routes SUMO makes for vehicles, flows and trips themselves (ids starting with '!') are traffic.
   const std::vector<ReferencePath>& paths() const { return paths_; }
   int pathIndex(const std::string& route_id) const;  // throws Error for an unknown route
   const CavDynamics& dynamics() const { return dynamics_; }
@@ -67,7 +69,11 @@ class CoSimulation {
   int agentPath(int agent) const { return agents_.at(agent).path; }
   const std::string& agentSumoId(int agent) const { return agents_.at(agent).sumo_id; }  // current generation
   OrientedBox agentBox(int agent) const;
+  // Every vehicle SUMO drives that is not a CAV, after the last step: --background vehicles, the route files'
+  // vehicles, flows and trips, those of other TraCI clients. In SUMO's order.
   const std::vector<BackgroundVehicle>& background() const { return background_; }
+  // How many of the --background vehicles asked for are driving now (the rest wait for insertion).
+  int runningOwnBackground() const { return running_own_background_; }
 
   // commands: one per agent. Throws Error for a wrong count or a non-finite command (naming the agent).
   StepOutcome step(const std::vector<CavCommand>& commands);
@@ -98,6 +104,7 @@ class CoSimulation {
   std::vector<BackgroundVehicle> background_;
   std::vector<std::string> background_ids_;
   int background_serial_ = 0;
+  int running_own_background_ = 0;
   std::mt19937_64 rng_;
   int steps_ = 0;
 };
