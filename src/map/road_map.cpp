@@ -190,30 +190,44 @@ ReferencePath RoadMap::referencePath(const std::string& name, const std::vector<
   for (const std::string& e : route_edges)
     if (!lanes_of_edge_.count(e)) throw Error("route '" + name + "': unknown edge '" + e + "'");
 
-  // Choose one lane per edge so that each links to the next; try the first edge's lanes right to left.
-  auto linkTo = [&](int from, const std::string& edge) -> const LaneLink* {
-    for (const LaneLink& link : lanes_[from].links) {
-      auto it = index_.find(link.to_lane);
-      if (it != index_.end() && lanes_[it->second].edge_id == edge) return &link;
-    }
+  // One lane per edge such that each links to the next (a CAV follows lanes; it cannot change lanes inside
+  // an edge): the lanes of each edge reachable from the first edge's, then a sequence back from the last edge,
+  // lowest lane index first, preferring one whose last lane links back to its first (a loop).
+  auto linkTo = [&](int from, int to) -> const LaneLink* {
+    for (const LaneLink& link : lanes_[from].links)
+      if (link.to_lane == lanes_[to].id) return &link;
     return nullptr;
   };
-  std::vector<int> chosen;
-  std::vector<const LaneLink*> links;
-  for (int first : lanes_of_edge_.at(route_edges.front())) {
-    chosen = {first};
-    links.clear();
-    for (std::size_t k = 1; k < route_edges.size(); ++k) {
-      const LaneLink* link = linkTo(chosen.back(), route_edges[k]);
-      if (!link) break;
-      links.push_back(link);
-      chosen.push_back(index_.at(link->to_lane));
-    }
-    if (chosen.size() == route_edges.size()) break;
+  const std::size_t K = route_edges.size();
+  std::vector<std::vector<int>> reach(K);
+  reach[0] = lanes_of_edge_.at(route_edges[0]);
+  for (std::size_t k = 1; k < K; ++k) {
+    for (int to : lanes_of_edge_.at(route_edges[k]))
+      for (int from : reach[k - 1])
+        if (linkTo(from, to)) {
+          reach[k].push_back(to);
+          break;
+        }
+    if (reach[k].empty())
+      throw Error("route '" + name + "': edge '" + route_edges[k - 1] + "' has no link to edge '" + route_edges[k] +
+                  "'" + (lanes_of_edge_.at(route_edges[k - 1]).size() > 1 ? " from the lanes the route reaches" : ""));
   }
-  if (chosen.size() != route_edges.size())
-    throw Error("route '" + name + "': edge '" + route_edges[chosen.size() - 1] + "' has no link to edge '" +
-                route_edges[chosen.size()] + "'");
+  std::vector<int> chosen;
+  for (int last : reach[K - 1]) {
+    std::vector<int> seq(K);
+    seq[K - 1] = last;
+    for (std::size_t k = K - 1; k > 0; --k)
+      for (int from : reach[k - 1])
+        if (linkTo(from, seq[k])) {
+          seq[k - 1] = from;
+          break;
+        }
+    const bool closes = linkTo(seq.back(), seq.front()) != nullptr;
+    if (chosen.empty() || closes) chosen = seq;
+    if (closes) break;
+  }
+  std::vector<const LaneLink*> links;
+  for (std::size_t k = 0; k + 1 < K; ++k) links.push_back(linkTo(chosen[k], chosen[k + 1]));
 
   ReferencePath path;
   path.name = name;
