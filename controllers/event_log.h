@@ -5,7 +5,8 @@
 // Columns: step (0-based control step; -1 for the placements of the first reset), episode_step, episode,
 // event (spawn | collision | end: one last row whose step is the run's last), agent, reason (spawns: reset, collision, entry, exit), aa, al, av (collision
 // kinds, 0/1), x, y, yaw, speed, path (route name), spawn_point, spawn_reason, steps_since_spawn,
-// closest_point, s_along_path, dist_left_min, dist_right_min, dist_ref_path, act_speed, act_steer.
+// closest_point, s_along_path, dist_left_min, dist_right_min, dist_ref_path, act_speed, act_steer, vehicle (the
+// SUMO vehicle of an agent-vehicle collision), contact (cav_into_vehicle, vehicle_into_cav, crossing, lateral).
 // World frame, metres, radians, m/s. Collision rows are read right after the step, before re-spawns.
 #include <fstream>
 #include <string>

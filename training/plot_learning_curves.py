@@ -1,12 +1,16 @@
 #!/usr/bin/python3
-"""Learning curves of xpmarl-train runs: mean episode reward per iteration (SPEC 7.2's selection metric).
+"""Learning curves of xpmarl-train runs beside the reference's: mean episode reward per iteration (SPEC 7.2's
+selection metric) and the share of episodes that end in a collision.
 
-usage: training/plot_learning_curves.py [--out models/learning_curves.png] LABEL=CSV [LABEL=CSV ...]
-default: M1 XP-MARL=models/m1_train.csv M2 MAPPO=models/m2_train.csv
-Needs Debian's python3-matplotlib.
+usage: training/plot_learning_curves.py [--out models/learning_curves.png] [--smooth 5]
+           LABEL=CSV[,CSV...] ... [--reference LABEL=DATA_JSON ...]
+A model given several CSVs (one per training seed) is drawn as the mean over seeds with the min-max band.
+--reference reads a SigmaRL run's reward*_data.json ("episode_reward_mean_list", one value per iteration),
+drawn dashed. Curves are moving averages over --smooth iterations (1: raw). Needs Debian's python3-matplotlib.
 """
 import argparse
 import csv
+import json
 import sys
 
 import matplotlib
@@ -15,35 +19,82 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read(path):
-    it, reward, coll = [], [], []
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            it.append(int(row["iteration"]))
-            reward.append(float(row["mean_episode_reward"]))
-            coll.append(100.0 * float(row["collision_rate"]))
-    return it, reward, coll
+def fail(msg):
+    print(f"plot_learning_curves: error: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_csv(path):
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        fail(f"'{path}': {e.strerror}")
+    try:
+        return ([float(r["mean_episode_reward"]) for r in rows], [100.0 * float(r["collision_rate"]) for r in rows])
+    except (KeyError, ValueError):
+        fail(f"'{path}': not an xpmarl-train train.csv")
+
+
+def read_reference(path):
+    try:
+        with open(path) as f:
+            return [float(v) for v in json.load(f)["episode_reward_mean_list"]]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        fail(f"'{path}': not a SigmaRL reward*_data.json ({e})")
+
+
+def smooth(v, n):
+    out = []
+    for i in range(len(v)):
+        w = v[max(0, i - n + 1):i + 1]
+        out.append(sum(w) / len(w))
+    return out
+
+
+def split(spec):
+    if "=" not in spec:
+        fail(f"expected LABEL=FILE, got '{spec}'")
+    return spec.split("=", 1)
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", default="models/learning_curves.png")
-    p.add_argument("runs", nargs="*", default=["M1 XP-MARL=models/m1_train.csv", "M2 MAPPO=models/m2_train.csv"])
+    p.add_argument("--smooth", type=int, default=5, help="moving-average window in iterations (default 5)")
+    p.add_argument("--reference", action="append", default=[], help="LABEL=DATA_JSON of a SigmaRL run")
+    p.add_argument("runs", nargs="+", help="LABEL=CSV[,CSV...]")
     a = p.parse_args()
-    fig, (ax_r, ax_c) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    if a.smooth < 1:
+        fail("--smooth must be >= 1")
+    fig, (ax_r, ax_c) = plt.subplots(2, 1, figsize=(9, 8), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
     for spec in a.runs:
-        if "=" not in spec:
-            sys.exit(f"expected LABEL=CSV, got '{spec}'")
-        label, path = spec.split("=", 1)
-        it, reward, coll = read(path)
-        best = max(range(len(reward)), key=reward.__getitem__)
-        line, = ax_r.plot(it, reward, label=f"{label} (best {reward[best]:.2f} @ {it[best]}, {len(it)} iterations)")
-        ax_r.plot([it[best]], [reward[best]], "o", color=line.get_color())
-        ax_c.plot(it, coll, color=line.get_color(), label=label)
-    ax_r.set_ylabel("mean episode reward (per agent)")
-    ax_r.set_title("xpmarl-train on cpm_intersection (4 agents, 4096 env-steps per iteration)")
+        label, files = split(spec)
+        seeds = [read_csv(f) for f in files.split(",")]
+        n = min(len(r) for r, _ in seeds)
+        if n == 0:
+            fail(f"'{files}': no iterations")
+        rewards = [smooth(r[:n], a.smooth) for r, _ in seeds]
+        colls = [smooth(c[:n], a.smooth) for _, c in seeds]
+        it = list(range(n))
+        mean = [sum(r[i] for r in rewards) / len(rewards) for i in it]
+        text = f"{label} ({len(seeds)} seed{'s' if len(seeds) > 1 else ''}, {n} iterations)"
+        line, = ax_r.plot(it, mean, label=text)
+        if len(seeds) > 1:
+            ax_r.fill_between(it, [min(r[i] for r in rewards) for i in it], [max(r[i] for r in rewards) for i in it],
+                              color=line.get_color(), alpha=0.2)
+            ax_c.fill_between(it, [min(c[i] for c in colls) for i in it], [max(c[i] for c in colls) for i in it],
+                              color=line.get_color(), alpha=0.2)
+        ax_c.plot(it, [sum(c[i] for c in colls) / len(colls) for i in it], color=line.get_color(), label=label)
+    for spec in a.reference:
+        label, path = split(spec)
+        r = read_reference(path)
+        ax_r.plot(range(len(r)), smooth(r, a.smooth), "--", label=f"{label} (reference, 1 seed)")
+    ax_r.set_ylabel(f"mean episode reward per agent ({a.smooth}-iteration mean)")
+    ax_r.set_title("training on cpm_intersection (4 agents, 4,096 env-steps per iteration)")
+    ax_r.set_ylim(-1, 6)
     ax_r.grid(alpha=0.3)
-    ax_r.legend()
+    ax_r.legend(fontsize=8)
     ax_c.set_ylabel("episodes ending in a collision (%)")
     ax_c.set_xlabel("iteration")
     ax_c.grid(alpha=0.3)

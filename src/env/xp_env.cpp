@@ -67,7 +67,8 @@ SpawnRecord XpEnv::spawn(int agent, const std::vector<Vec2>& occupied, SpawnReas
   return record;
 }
 
-CollisionRecord XpEnv::collisionRecord(int agent, const CollisionReport& c) const {
+CollisionRecord XpEnv::collisionRecord(int agent, const EnvStep& step) const {
+  const CollisionReport& c = step.collisions;
   const AgentBook& book = agents_[agent];
   const CavState& s = sim_->agentState(agent);
   CollisionRecord r;
@@ -88,6 +89,18 @@ CollisionRecord XpEnv::collisionRecord(int agent, const CollisionReport& c) cons
       std::min<std::size_t>(closest.index, sim_->paths()[book.spawned.path].center_world.size() - 1));
   r.bounds = book.tracker.boundaryDistances(sim_->agentBox(agent));
   r.center_distance = closest.distance;
+  for (const auto& [a, v] : c.agent_vehicle_pairs) {
+    if (a != agent) continue;
+    const BackgroundVehicle& veh = sim_->background()[v];
+    const std::string& cav_id = sim_->agentSumoId(agent);
+    const SumoCollision* sumo = nullptr;
+    for (const SumoCollision& sc : step.sumo_collisions)
+      if ((sc.collider == cav_id && sc.victim == veh.id) || (sc.collider == veh.id && sc.victim == cav_id)) sumo = &sc;
+    r.vehicle_id = veh.id;
+    r.contact = attributeContact({sim_->agentBox(agent), s.velocity_world}, cav_id, {veh.box, veh.velocity_world},
+                                 veh.id, sumo);
+    break;
+  }
   return r;
 }
 
@@ -222,7 +235,7 @@ const EnvStep& XpEnv::step(const std::vector<CavCommand>& actions) {
   if (any_collision)
     for (int i = 0; i < n; ++i)
       if (out.collisions.agent_agent[i] || out.collisions.agent_lane[i] || out.collisions.agent_vehicle[i])
-        out.collision_records.push_back(collisionRecord(i, out.collisions));
+        out.collision_records.push_back(collisionRecord(i, out));
   out.truncated = out.step >= def_.scenario.episode_steps - 1;
   out.done = out.truncated || (def_.scenario.rules == EpisodeRules::Training && any_collision);
 

@@ -19,6 +19,7 @@
 #include "env/scenario.h"
 #include "env/spawner.h"
 #include "sim/co_simulation.h"
+#include "sim/collision_attribution.h"
 
 namespace xpmarl {
 
@@ -67,6 +68,9 @@ struct CollisionRecord {
   double s_along_path = 0;    // arc length of that centre point (m)
   BoundaryDistances bounds;   // SPEC §4.4 idx 8/9 distances to the shared bounds (m)
   double center_distance = 0; // to the centre line (m)
+  // agent_vehicle: the SUMO vehicle it touches (the first, if several) and who ran into whom.
+  std::string vehicle_id;
+  ContactKind contact = ContactKind::Lateral;
 };
 
 struct EnvStep {
@@ -113,7 +117,7 @@ class XpEnv {
   };
   void updateFeatures(int agent, const PathClosest& closest, const BoundaryDistances& bounds);
   SpawnRecord spawn(int agent, const std::vector<Vec2>& occupied, SpawnReason reason);
-  CollisionRecord collisionRecord(int agent, const CollisionReport& c) const;
+  CollisionRecord collisionRecord(int agent, const EnvStep& step) const;
   std::vector<VehicleView> worldVehicles() const;
   void observeAll(EnvStep& out);
   std::vector<Vec2> occupiedExcept(int agent) const;
