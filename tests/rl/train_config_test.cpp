@@ -1,0 +1,71 @@
+// Training configs as data (training/train_config.h): defaults, what the training modes set, overrides, and
+// every problem of a bad file reported at once, naming the key.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "geometry/error.h"
+#include "train_config.h"
+
+namespace xpmarl {
+namespace {
+
+TrainConfig parse(const std::string& text) { return trainConfigFromJson(nlohmann::json::parse(text), "test.json"); }
+
+std::string problems(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrainConfig, DefaultsAreThePapersSetupInTheCleanMode) {
+  const TrainConfig c = parse("{}");
+  EXPECT_EQ(c.model, "m1");
+  EXPECT_EQ(c.training_mode, "clean");
+  EXPECT_EQ(c.fragmentsPerIteration(), 32);
+  EXPECT_EQ(c.ppo.epochs, 60);
+  EXPECT_EQ(c.ppo.minibatch, 512);
+  EXPECT_FALSE(c.reference_shared_advantage);
+  EXPECT_TRUE(c.bootstrap_time_limit);
+  EXPECT_FALSE(c.logprob_from_action);
+}
+
+TEST(TrainConfig, TheReferenceModeSetsItsSwitchesAndAKeyOverridesOne) {
+  const TrainConfig r = parse(R"({"training_mode": "reference"})");
+  EXPECT_TRUE(r.reference_shared_advantage);
+  EXPECT_FALSE(r.bootstrap_time_limit);
+  EXPECT_TRUE(r.logprob_from_action);
+  EXPECT_TRUE(r.stale_respawn_observation);
+  EXPECT_TRUE(r.steering_log_across_spawns);
+  const TrainConfig o = parse(R"({"training_mode": "reference", "bootstrap_time_limit": true})");
+  EXPECT_TRUE(o.bootstrap_time_limit);
+  EXPECT_TRUE(o.reference_shared_advantage);
+}
+
+TEST(TrainConfig, ResolvedConfigRoundTrips) {
+  const TrainConfig c = parse(R"({"model": "m5", "seed": 9, "training_mode": "reference", "initial_policy": "p.pt",
+                                  "ppo": {"epochs": 0}})");
+  const TrainConfig d = trainConfigFromJson(toJson(c), "resolved");
+  EXPECT_EQ(toJson(d), toJson(c));
+  EXPECT_EQ(d.variant(), ModelVariant::M5);
+  EXPECT_EQ(d.ppo.epochs, 0);
+  EXPECT_EQ(d.initial_policy, "p.pt");
+}
+
+TEST(TrainConfig, EveryProblemIsReportedAtOnceNamingTheKey) {
+  const std::string p = problems(R"({"model": "m9", "seeds": 3, "training_mode": "fast", "fragment_steps": 100,
+                                     "bootstrap_time_limit": "yes"})");
+  EXPECT_NE(p.find("'model' must be one of m1, m2, m3, m4, m5"), std::string::npos) << p;
+  EXPECT_NE(p.find("'seeds' is not a known key"), std::string::npos) << p;
+  EXPECT_NE(p.find("'training_mode' must be 'reference' or 'clean'"), std::string::npos) << p;
+  EXPECT_NE(p.find("must be a multiple of 'fragment_steps'"), std::string::npos) << p;
+  EXPECT_NE(p.find("'bootstrap_time_limit' must be true or false"), std::string::npos) << p;
+  EXPECT_NE(p.find("5 problem(s)"), std::string::npos) << p;
+  EXPECT_NE(problems("[1, 2]").find("expected a JSON object"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace xpmarl
