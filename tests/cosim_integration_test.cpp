@@ -128,6 +128,40 @@ TEST(CoSimulation, SumoDrivenVehicleBrakesBehindASlowCav) {
   EXPECT_NEAR(follower_speed, 0.16, 0.03);
 }
 
+TEST(CoSimulation, SumoDrivenVehicleBrakesBehindABrakingCav) {
+  CoSimulation sim(cpmDef({"cpm_loops.rou.xml"}));
+  // A CAV cruises on path_1 with a SUMO vehicle following it; then the CAV stops dead (speed command 0).
+  const int path = sim.pathIndex("path_1");
+  const ReferencePath& p = sim.paths()[path];
+  const double s0 = 1.2;
+  sim.spawnAgent(0, path, spawnState(p.center_world.pointAt(s0), p.center_world.headingAt(s0), 0.5));
+  sim.sumo().addVehicle("follower", "path_1", "cpm_lab", "0", 1.0);
+  RuleBasedControllerDef cruise;
+  cruise.cruise_speed = 0.5;
+  RuleBasedController controller(cruise);
+  double follower_speed_before = 0, follower_speed_after = 1e9, min_gap = 1e9;
+  for (int t = 0; t < 500; ++t) {
+    std::vector<CavCommand> cmd = controller.act(sim);
+    const bool braking = t >= 300;
+    if (braking) cmd[0].speed = 0.0;
+    const StepOutcome out = sim.step(cmd);
+    ASSERT_FALSE(out.collisions.anyAgentVehicle()) << "step " << t;
+    EXPECT_TRUE(out.sumo_collisions.empty()) << "step " << t;
+    const auto ids = sim.sumo().vehicleIds();
+    if (std::find(ids.begin(), ids.end(), "follower") == ids.end()) continue;
+    const VehicleData f = sim.sumo().vehicle("follower");
+    const Vec2 dir(std::cos(f.yaw), std::sin(f.yaw));
+    const OrientedBox fb{f.front_world - 0.5 * f.length * dir, f.yaw, f.length, f.width};
+    min_gap = std::min(min_gap, (sim.agentBox(0).center_world - fb.center_world).norm() - 0.16);
+    if (t == 299) follower_speed_before = f.speed;
+    if (t == 499) follower_speed_after = f.speed;
+  }
+  // It followed at the CAV's cruising speed (0.8 * 0.5 m/s), then stopped behind the stopped CAV.
+  EXPECT_NEAR(follower_speed_before, 0.4, 0.05);
+  EXPECT_LT(follower_speed_after, 0.01);
+  EXPECT_GT(min_gap, 0.0);
+}
+
 TEST(CoSimulation, DetectsAgentAgentOverlapThatIsSideways) {
   CoSimulation sim(cpmDef({"cpm_loops.rou.xml"}));
   // Two CAVs side by side on the two lanes of group [2, 1] (paths 2 and 40 start on lanelets 1 and 28...):

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "env/xp_env.h"
+#include "rule_based_controller.h"
 #include "sim/co_simulation.h"
 
 namespace xpmarl {
@@ -74,6 +75,35 @@ TEST(WorldVehicles, CavsObserveRouteFileVehiclesAsNeighbours) {
     for (int k = 0; k < 2; ++k) observed += s.neighbours[0][k] >= env.agentCount();
   }
   EXPECT_GT(observed, 0) << "the agent never had a SUMO-driven vehicle among its 2 observed neighbours";
+}
+
+// J105 gives the E-W road priority (docs/MAP.md). A CAV crossing on it (L89 -> L63) and, a little behind in time,
+// a SUMO vehicle from the south (L65 -> L13) heading for the same crossing point: the SUMO vehicle slows and
+// lets the CAV through instead of running into its side.
+TEST(WorldVehicles, ASumoVehicleGivesWayToACavCrossingAhead) {
+  CoSimulationDef def;
+  def.sumo.net_file = kNet + "cpm.net.xml";
+  def.sumo.route_files = {kNet + "cpm_intersection.rou.xml"};
+  def.sumo.additional_files = {kNet + "cpm_vtypes.add.xml"};
+  CoSimulation sim(def);
+  const int path = sim.pathIndex("intersection_13");  // lanelets 89 104 78 63: west to east, straight
+  const ReferencePath& p = sim.paths()[path];
+  sim.spawnAgent(0, path, spawnState(p.center_world.pointAt(0.7), p.center_world.headingAt(0.7), 0.8));
+  sim.sumo().addVehicle("minor", "intersection_19", "cpm_lab", "0", 0.8);  // 65 76 24 13: south to north
+  RuleBasedController controller{RuleBasedControllerDef{}};
+  double min_distance = 1e9;
+  bool minor_slowed = false;
+  for (int t = 0; t < 120; ++t) {
+    const StepOutcome out = sim.step(controller.act(sim));
+    EXPECT_FALSE(out.collisions.anyAgentVehicle()) << "step " << t;
+    for (const BackgroundVehicle& b : sim.background())
+      if (b.id == "minor") {
+        min_distance = std::min(min_distance, (b.box.center_world - sim.agentBox(0).center_world).norm());
+        minor_slowed = minor_slowed || b.velocity_world.norm() < 0.3;
+      }
+  }
+  EXPECT_TRUE(minor_slowed) << "the SUMO vehicle never slowed for the CAV";
+  EXPECT_GT(min_distance, 0.2);
 }
 
 }  // namespace
