@@ -7,10 +7,10 @@
 Writes into DIR (NAME defaults to the type):
   NAME.net.xml          netgenerate's network at CPM scale: 0.15 m lanes (2 per direction by default, so
                         a direction's corridor is 0.30 m as on the CPM map), 1 m/s, junction radius 0.6 m,
-                        no U-turns, no traffic lights; grids get attached border edges so that no corner is
-                        a bare bend
+                        no U-turns, no traffic lights; every movement from every lane (lane k to lane k, as at
+                        the CPM intersection); grids get attached border edges so no corner is a bare bend
   NAME.cav.rou.xml      named routes cav_0.. (the CAVs' reference paths): seeded random walks over the
-                        network's connections, no edge twice, at least --route-length metres
+                        network's lane connections, no junction twice, at least --route-length metres
   NAME.traffic.rou.xml  SUMO traffic (randomTrips.py + duarouter: vehicles with embedded routes), or none
   NAME.vtypes.add.xml   the cpm_lab vehicle type (0.16 m x 0.08 m), for CAVs and traffic
   NAME.json             the scenario: xpmarl-sumo --scenario DIR/NAME.json, xpmarl-eval --scenario ...
@@ -181,51 +181,74 @@ def tight_connections(net, r_min):
     return out
 
 
+def parallel_connections(net):
+    """Every movement from every lane, lane k to lane k: as at the CPM intersection, where each of the two lanes
+    turns right, goes straight and turns left (SPEC 1.3), so a movement's corridor is the whole road (two lanes)
+    and not the one lane netconvert's defaults give a turn."""
+    out = []
+    for edge in sorted(net.getEdges(), key=lambda e: e.getID()):
+        for to in sorted(edge.getOutgoing(), key=lambda e: e.getID()):
+            for k in range(min(edge.getLaneNumber(), to.getLaneNumber())):
+                out.append((edge.getID(), to.getID(), k, k))
+    return out
+
+
+def write_connections(path, keep, delete):
+    with open(path, "w") as f:
+        f.write("<connections>\n")
+        for fr, to, fl, tl in keep:
+            f.write(f'    <connection from="{fr}" to="{to}" fromLane="{fl}" toLane="{tl}"/>\n')
+        for fr, to, fl, tl, _ in delete:
+            f.write(f'    <delete from="{fr}" to="{to}" fromLane="{fl}" toLane="{tl}"/>\n')
+        f.write("</connections>\n")
+
+
 def build_net(a, tmp, net_file):
-    """netgenerate, then netconvert again without the connections the CPM vehicle cannot drive."""
+    """netgenerate; then netconvert with every movement from every lane, until no connection is left that the CPM
+    vehicle cannot drive (those are deleted)."""
     import sumolib
     plain = os.path.join(tmp, "plain")
     run(["netgenerate"] + netgenerate_args(a, a.seed) + ["-o", net_file, "--plain-output-prefix", plain],
         "netgenerate")
+    movements = parallel_connections(sumolib.net.readNet(net_file))
     r_min = min_turn_radius(a.wheelbase, a.max_steering_deg)
     removed = []
+    connections = os.path.join(tmp, "xpmarl.con.xml")
     for _ in range(10):
+        write_connections(connections, [m for m in movements if m not in {r[:4] for r in removed}], removed)
+        run(["netconvert", "--node-files", plain + ".nod.xml", "--edge-files", plain + ".edg.xml",
+             "--connection-files", connections, "--no-turnarounds", "true",
+             "--junctions.corner-detail", "10", "--junctions.internal-link-detail", "10",
+             "--default.junctions.radius", str(a.junction_radius), "--tls.guess", "false", "-o", net_file],
+            "netconvert")
         net = sumolib.net.readNet(net_file, withInternal=True)
         tight = tight_connections(net, r_min)
         if not tight:
             return net, r_min, removed
         removed += tight
-        deletions = os.path.join(tmp, "delete.con.xml")
-        with open(deletions, "w") as f:
-            f.write("<connections>\n")
-            for fr, to, fl, tl, _ in removed:
-                f.write(f'    <delete from="{fr}" to="{to}" fromLane="{fl}" toLane="{tl}"/>\n')
-            f.write("</connections>\n")
-        run(["netconvert", "--node-files", plain + ".nod.xml", "--edge-files", plain + ".edg.xml",
-             "--connection-files", plain + ".con.xml," + deletions, "--no-turnarounds", "true",
-             "--junctions.corner-detail", "10", "--junctions.internal-link-detail", "10",
-             "--default.junctions.radius", str(a.junction_radius), "--tls.guess", "false", "-o", net_file],
-            "netconvert")
     raise BadInput(f"the network still has connections tighter than {r_min:.3f} m after removing {len(removed)}")
 
 
 def cav_routes(net, a, rng):
-    """Seeded random walks over lane connections: no edge twice, at least route_length metres."""
+    """Seeded random walks over lane connections: no junction twice, at least route_length metres."""
     edges = sorted((e for e in net.getEdges() if e.getLength() > 0.3), key=lambda e: e.getID())
     routes, tries = [], 0
     while len(routes) < a.routes and tries < 200 * a.routes:
         tries += 1
         e = rng.choice(edges)
-        walk, seen, length = [e], {e.getID()}, e.getLength()
+        # No junction twice: a path's corridor bounds are checked whole (SPEC 6.1), so a second pass through a
+        # junction would cross the bounds of the first.
+        walk, seen, length = [e], {e.getFromNode().getID(), e.getToNode().getID()}, e.getLength()
         reach = set(e.getLanes())  # a CAV follows lanes: only lanes it can reach without a lane change count
         while length < a.route_length:
             nxt = sorted({c.getTo() for conns in walk[-1].getOutgoing().values() for c in conns
-                          if c.getTo().getID() not in seen and c.getFromLane() in reach}, key=lambda x: x.getID())
+                          if c.getTo().getToNode().getID() not in seen and c.getFromLane() in reach},
+                         key=lambda x: x.getID())
             if not nxt:
                 break
             walk.append(rng.choice(nxt))
             reach = {c.getToLane() for c in walk[-2].getOutgoing()[walk[-1]] if c.getFromLane() in reach}
-            seen.add(walk[-1].getID())
+            seen.add(walk[-1].getToNode().getID())
             length += walk[-1].getLength()
         if length >= a.route_length:
             routes.append(([x.getID() for x in walk], length))
