@@ -39,18 +39,20 @@ PathTracker::PathTracker(const ReferencePath& path, int capacity)
   for (int k = 1; k <= kExtensionPoints; ++k) center_buffer_.push_back(last + k * step);
   center_buffer_.resize(static_cast<std::size_t>(cap), center_buffer_.back());
 
-  center_ = path.center_world;
-  left_ = path.corridor.left_world;
-  right_ = path.corridor.right_world;
-  left_padded_ = padded(left_, cap);
-  right_padded_ = padded(right_, cap);
-  entry_ = {left_.points().front(), right_.points().front()};
-  exit_ = {left_.points().back(), right_.points().back()};
+  center_ = IndexedPolyline(path.center_world);
+  left_ = IndexedPolyline(path.corridor.left_world);
+  right_ = IndexedPolyline(path.corridor.right_world);
+  left_padded_ = padded(path.corridor.left_world, cap);
+  right_padded_ = padded(path.corridor.right_world, cap);
+  const Polyline& l = path.corridor.left_world;
+  const Polyline& r = path.corridor.right_world;
+  entry_ = {l.points().front(), r.points().front()};
+  exit_ = {l.points().back(), r.points().back()};
 }
 
 PathClosest PathTracker::closest(const Vec2& p_world) const {
   // Every segment >= n-1 carries the distance of segment n-2 and loses the tie to it, so the argmin over the
-  // buffer equals the argmin over the n centre points alone (Polyline::closest also keeps the lowest segment).
+  // buffer equals the argmin over the n centre points alone (closest also keeps the lowest segment).
   const ClosestPoint cp = center_.closest(p_world);
   return {cp.distance, static_cast<int>(cp.segment) + 1};
 }

@@ -4,6 +4,7 @@
 // World frame, metres. Built once per spawn; immutable afterwards.
 #pragma once
 
+#include "geometry/indexed_polyline.h"
 #include "geometry/oriented_box.h"
 #include "geometry/polyline.h"
 #include "geometry/vec2.h"
@@ -79,8 +80,8 @@ class PathTracker {
   int n_points_ = 0;
   bool is_loop_ = false;
   std::vector<Vec2> center_buffer_;
-  Polyline center_;      // the numPoints() centre points only (what closest() can ever return)
-  Polyline left_, right_;  // unpadded shared bounds: padding adds only zero-length segments at the last point
+  IndexedPolyline center_;      // the numPoints() centre points only (what closest() can ever return)
+  IndexedPolyline left_, right_;  // unpadded shared bounds: padding adds only zero-length segments at the last point
   Polyline left_padded_, right_padded_;
   std::array<Vec2, 2> entry_, exit_;
 };

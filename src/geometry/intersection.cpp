@@ -97,10 +97,16 @@ bool boxCrossesPolyline(const OrientedBox& box, const Polyline& line) {
   return false;
 }
 
-double boxDistanceToPolyline(const OrientedBox& box, const Polyline& line) {
+namespace {
+template <typename Line>
+double boxDistance(const OrientedBox& box, const Line& line) {
   double d = line.distance(box.center_world) - 0.5 * box.width;
   for (const Vec2& v : box.vertices()) d = std::min(d, line.distance(v));
   return d;
 }
+}  // namespace
+
+double boxDistanceToPolyline(const OrientedBox& box, const Polyline& line) { return boxDistance(box, line); }
+double boxDistanceToPolyline(const OrientedBox& box, const IndexedPolyline& line) { return boxDistance(box, line); }
 
 }  // namespace xpmarl

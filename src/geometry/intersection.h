@@ -2,6 +2,7 @@
 // Closed sets: touching counts as intersecting/overlapping, so collision checks are conservative.
 #pragma once
 
+#include "geometry/indexed_polyline.h"
 #include "geometry/oriented_box.h"
 #include "geometry/polyline.h"
 #include "geometry/vec2.h"
@@ -21,5 +22,6 @@ bool boxCrossesPolyline(const OrientedBox& box, const Polyline& line);
 // SPEC §4.4 idx 8/9: min over {distance(centre) - W/2, distance(each vertex)}. Unsigned, may be negative
 // only through the centre term. Throws Error for an empty polyline.
 double boxDistanceToPolyline(const OrientedBox& box, const Polyline& line);
+double boxDistanceToPolyline(const OrientedBox& box, const IndexedPolyline& line);  // the same, faster
 
 }  // namespace xpmarl

@@ -15,7 +15,10 @@ CoSimulation::CoSimulation(const CoSimulationDef& def)
   for (const std::string& id : sumo.routeIds())
     if (id.empty() || id[0] != '!') route_ids_.push_back(id);
   std::sort(route_ids_.begin(), route_ids_.end());
-  for (const std::string& id : route_ids_) paths_.push_back(map_.referencePath(id, sumo.routeEdges(id)));
+  for (const std::string& id : route_ids_) {
+    paths_.push_back(map_.referencePath(id, sumo.routeEdges(id)));
+    path_centers_.emplace_back(paths_.back().center_world);
+  }
   std::vector<std::string> types = sumo.vehicleTypeIds();
   if (std::find(types.begin(), types.end(), def_.cav_type) == types.end())
     throw Error("vehicle type '" + def_.cav_type + "' is not defined in the loaded SUMO files");
@@ -70,7 +73,7 @@ void CoSimulation::insertVehicle(int agent, int first_edge) {
 void CoSimulation::place(Agent& a) {
   const ReferencePath& path = paths_[a.path];
   const Vec2& centre = a.state.pose.position_world;
-  const PathLaneSpan& span = path.spanAt(path.center_world.arcLength(path.center_world.closest(centre)));
+  const PathLaneSpan& span = path.spanAt(path.center_world.arcLength(path_centers_[a.path].closest(centre)));
   const MapLane& lane = map_.lanes()[span.lane];
   const int n = static_cast<int>(path.edges.size());
   if (path.is_loop && a.placed_on_last_edge) {

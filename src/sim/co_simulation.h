@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/indexed_polyline.h"
 #include "geometry/oriented_box.h"
 #include "map/road_map.h"
 #include "sim/cav_dynamics.h"
@@ -99,6 +100,7 @@ class CoSimulation {
   std::unique_ptr<SumoBridge> sumo_;
   RoadMap map_;
   std::vector<ReferencePath> paths_;
+  std::vector<IndexedPolyline> path_centers_;  // paths_[k].center_world, for placing CAVs every step
   std::vector<std::string> route_ids_;
   std::vector<Agent> agents_;
   std::vector<BackgroundVehicle> background_;
