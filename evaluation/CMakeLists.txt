@@ -1,3 +1,8 @@
+# Analysis code shared by xpmarl-eval and the tests.
+add_library(xpmarl_evaluation STATIC seed_statistics.cpp)
+target_include_directories(xpmarl_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(xpmarl_evaluation PUBLIC xpmarl)
+
 add_executable(xpmarl-bench-cosim bench_cosim.cpp)
 target_link_libraries(xpmarl-bench-cosim PRIVATE xpmarl_controllers)
 set_target_properties(xpmarl-bench-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 file(GLOB XPMARL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(xpmarl_tests ${XPMARL_TEST_SOURCES})
-target_link_libraries(xpmarl_tests PRIVATE xpmarl_controllers GTest::gtest GTest::gtest_main)
+target_link_libraries(xpmarl_tests PRIVATE xpmarl_controllers xpmarl_evaluation GTest::gtest GTest::gtest_main)
 # Tests find the project's files through the source tree and ../shared beside it.
 target_compile_definitions(xpmarl_tests PRIVATE
   XPMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
