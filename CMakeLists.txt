@@ -34,6 +34,12 @@ if(XPMARL_RL_SOURCES)
   target_include_directories(xpmarl_rl SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
 endif()
 
+# xpmarl-generate: the scenario generator (Python 3 on SUMO's netgenerate/randomTrips/sumolib), as a command.
+file(WRITE ${CMAKE_BINARY_DIR}/xpmarl-generate
+     "#!/bin/sh\nexec /usr/bin/python3 \"${CMAKE_SOURCE_DIR}/sumo_net/xpmarl_generate.py\" \"$@\"\n")
+file(CHMOD ${CMAKE_BINARY_DIR}/xpmarl-generate PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+     GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
 add_subdirectory(controllers)
 add_subdirectory(training)
 add_subdirectory(evaluation)
