@@ -10,7 +10,8 @@ Writes into DIR (NAME defaults to the type):
                         no U-turns, no traffic lights; every movement from every lane (lane k to lane k, as at
                         the CPM intersection); grids get attached border edges so no corner is a bare bend
   NAME.cav.rou.xml      named routes cav_0.. (the CAVs' reference paths): seeded random walks over the
-                        network's lane connections, no junction twice, at least --route-length metres
+                        network's lane connections, no junction twice, no two-road bend, at least
+                        --route-length metres
   NAME.traffic.rou.xml  SUMO traffic (randomTrips.py + duarouter: vehicles with embedded routes), or none
   NAME.vtypes.add.xml   the cpm_lab vehicle type (0.16 m x 0.08 m), for CAVs and traffic
   NAME.json             the scenario: xpmarl-sumo --scenario DIR/NAME.json, xpmarl-eval --scenario ...
@@ -20,7 +21,8 @@ Writes into DIR (NAME defaults to the type):
 Drivability: the CPM vehicle (kinematic bicycle, wheelbase 0.16 m, CG in the middle, steering <= 35 deg) cannot
 follow a curve tighter than sqrt(l_r^2 + (L / tan(delta_max))^2) = 0.242 m at its CG. Every internal lane's
 curvature radius is measured (arc of at least 0.08 m over its heading change); connections whose lanes are
-tighter are deleted from the network and netconvert runs again, until none is left. If that disconnects the
+tighter are deleted from the network (the whole movement, every lane of it) and netconvert runs again, until
+none is left. If that disconnects the
 network so far that no CAV route of the asked length exists, it says so and exits 2.
 
 Density: --vehicles-per-hour R inserts R SUMO vehicles per hour (randomTrips --insertion-rate);
@@ -116,8 +118,9 @@ def parse_args(argv):
 def run(cmd, what):
     r = subprocess.run(cmd, capture_output=True, text=True, env=dict(os.environ, SUMO_HOME=SUMO_HOME))
     if r.returncode != 0:
-        tail = (r.stderr or r.stdout).strip().splitlines()
-        raise BadInput(f"{what} failed: {tail[-1] if tail else 'exit code ' + str(r.returncode)}")
+        lines = (r.stderr or r.stdout).strip().splitlines()
+        errors = [l for l in lines if l.startswith("Error:")]  # SUMO's tools end with "Quitting (on error)."
+        raise BadInput(f"{what} failed: {(errors or lines or ['exit code ' + str(r.returncode)])[0]}")
     return r
 
 
@@ -134,7 +137,10 @@ def netgenerate_args(a, seed):
         return ["--spider", "--spider.arm-number", "6", "--spider.circle-number", str(a.size),
                 "--spider.space-radius", str(a.spacing), "--spider.omit-center", "true"] + common
     return ["--rand", "--rand.iterations", str(10 * a.size), "--rand.min-distance", str(a.spacing),
-            "--rand.max-distance", str(2 * a.spacing), "--rand.min-angle", "60"] + common
+            "--rand.max-distance", str(2 * a.spacing), "--rand.min-angle", "60",
+            # At most four roads per junction: with five or six, netconvert's internal lanes of one movement
+            # stop running side by side, and a movement's corridor is no longer a road.
+            "--rand.neighbor-dist5", "0", "--rand.neighbor-dist6", "0"] + common
 
 
 def min_turn_radius(vehicle_wheelbase, max_steering_deg):
@@ -165,7 +171,7 @@ def lane_radius(shape, window=0.08):
 def tight_connections(net, r_min):
     """(from edge, to edge, from lane, to lane, radius) of every connection with an internal lane tighter than r_min."""
     out = []
-    for edge in net.getEdges():
+    for edge in net.getEdges(withInternal=False):
         for conn in edge.getOutgoing().values():
             for c in conn:
                 via = c.getViaLaneID()
@@ -186,7 +192,7 @@ def parallel_connections(net):
     turns right, goes straight and turns left (SPEC 1.3), so a movement's corridor is the whole road (two lanes)
     and not the one lane netconvert's defaults give a turn."""
     out = []
-    for edge in sorted(net.getEdges(), key=lambda e: e.getID()):
+    for edge in sorted(net.getEdges(withInternal=False), key=lambda e: e.getID()):
         for to in sorted(edge.getOutgoing(), key=lambda e: e.getID()):
             for k in range(min(edge.getLaneNumber(), to.getLaneNumber())):
                 out.append((edge.getID(), to.getID(), k, k))
@@ -204,34 +210,48 @@ def write_connections(path, keep, delete):
 
 
 def build_net(a, tmp, net_file):
-    """netgenerate; then netconvert with every movement from every lane, until no connection is left that the CPM
-    vehicle cannot drive (those are deleted)."""
+    """netgenerate; then netconvert with every movement from every lane, until no connection is left that the
+    CPM vehicle cannot drive (those go)."""
     import sumolib
-    plain = os.path.join(tmp, "plain")
-    run(["netgenerate"] + netgenerate_args(a, a.seed) + ["-o", net_file, "--plain-output-prefix", plain],
+    raw = os.path.join(tmp, "raw")
+    run(["netgenerate"] + netgenerate_args(a, a.seed) + ["-o", net_file, "--plain-output-prefix", raw],
         "netgenerate")
-    movements = parallel_connections(sumolib.net.readNet(net_file))
     r_min = min_turn_radius(a.wheelbase, a.max_steering_deg)
+    movements = parallel_connections(sumolib.net.readNet(net_file))
     removed = []
     connections = os.path.join(tmp, "xpmarl.con.xml")
     for _ in range(10):
-        write_connections(connections, [m for m in movements if m not in {r[:4] for r in removed}], removed)
-        run(["netconvert", "--node-files", plain + ".nod.xml", "--edge-files", plain + ".edg.xml",
-             "--connection-files", connections, "--no-turnarounds", "true",
-             "--junctions.corner-detail", "10", "--junctions.internal-link-detail", "10",
-             "--default.junctions.radius", str(a.junction_radius), "--tls.guess", "false", "-o", net_file],
-            "netconvert")
+        gone = {r[:4] for r in removed}
+        write_connections(connections, [m for m in movements if m not in gone], removed)
+        run(["netconvert", "--node-files", raw + ".nod.xml", "--edge-files", raw + ".edg.xml",
+             "--connection-files", connections, "--no-turnarounds", "true", "--junctions.corner-detail", "10",
+             "--junctions.internal-link-detail", "10", "--default.junctions.radius", str(a.junction_radius),
+             "--tls.guess", "false", "-o", net_file], "netconvert")
         net = sumolib.net.readNet(net_file, withInternal=True)
         tight = tight_connections(net, r_min)
         if not tight:
             return net, r_min, removed
-        removed += tight
+        # The whole movement goes, every lane of it: one lane left of a two-lane turn would be a one-lane
+        # corridor on a sharp turn (SPEC 1.4: the corridor is the road).
+        pairs = {(fr, to) for fr, to, _, _, _ in tight}
+        radius = {(fr, to, fl, tl): r for fr, to, fl, tl, r in tight}
+        removed += [(fr, to, fl, tl, radius.get((fr, to, fl, tl), math.inf))
+                    for fr, to, fl, tl in movements if (fr, to) in pairs and (fr, to, fl, tl) not in gone]
     raise BadInput(f"the network still has connections tighter than {r_min:.3f} m after removing {len(removed)}")
+
+
+def is_bend(node):
+    """A node where just two roads meet: netconvert makes its corner a junction of almost no length (it applies
+    no turning radius there), whose corridor bounds cut across the road. CAV paths avoid them."""
+    incoming = [e for e in node.getIncoming() if not e.getID().startswith(":")]
+    outgoing = [e for e in node.getOutgoing() if not e.getID().startswith(":")]
+    neighbours = {e.getFromNode().getID() for e in incoming} | {e.getToNode().getID() for e in outgoing}
+    return len(neighbours) <= 2 and len(incoming) + len(outgoing) > 1
 
 
 def cav_routes(net, a, rng):
     """Seeded random walks over lane connections: no junction twice, at least route_length metres."""
-    edges = sorted((e for e in net.getEdges() if e.getLength() > 0.3), key=lambda e: e.getID())
+    edges = sorted((e for e in net.getEdges(withInternal=False) if e.getLength() > 0.3), key=lambda e: e.getID())
     routes, tries = [], 0
     while len(routes) < a.routes and tries < 200 * a.routes:
         tries += 1
@@ -240,7 +260,7 @@ def cav_routes(net, a, rng):
         # junction would cross the bounds of the first.
         walk, seen, length = [e], {e.getFromNode().getID(), e.getToNode().getID()}, e.getLength()
         reach = set(e.getLanes())  # a CAV follows lanes: only lanes it can reach without a lane change count
-        while length < a.route_length:
+        while length < a.route_length and not is_bend(walk[-1].getToNode()):
             nxt = sorted({c.getTo() for conns in walk[-1].getOutgoing().values() for c in conns
                           if c.getTo().getToNode().getID() not in seen and c.getFromLane() in reach},
                          key=lambda x: x.getID())
@@ -304,7 +324,7 @@ def main(argv):
             f.write(VTYPES)
         net_tmp = os.path.join(tmp, "net.xml")
         net, r_min, removed = build_net(a, tmp, net_tmp)
-        lane_km = sum(l.getLength() for e in net.getEdges() for l in e.getLanes()) / 1000.0
+        lane_km = sum(l.getLength() for e in net.getEdges(withInternal=False) for l in e.getLanes()) / 1000.0
         routes = cav_routes(net, a, random.Random(a.seed))
         traffic_tmp = os.path.join(tmp, "traffic.rou.xml")
         density = traffic(a, tmp, net_tmp, traffic_tmp, lane_km, a.steps)
