@@ -13,15 +13,18 @@ find_package(SUMO REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)  # Debian libcli11-dev: every program's command line (src/io/cli.h)
 
 # The library: every layer of src/ but rl (geometry, map, sim, io, env, xp). Torch-free.
 file(GLOB XPMARL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER XPMARL_SOURCES EXCLUDE REGEX "/src/rl/")
 add_library(xpmarl STATIC ${XPMARL_SOURCES})
 target_include_directories(xpmarl PUBLIC ${CMAKE_SOURCE_DIR}/src)
-# The shipped trained policies: xpmarl-sumo's default policy is models/<controller>.pt of this checkout.
-target_compile_definitions(xpmarl PRIVATE XPMARL_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
-target_link_libraries(xpmarl PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+# The shipped trained policies and network: xpmarl-sumo's default policy is models/<controller>.pt of this
+# checkout, and its default network sumo_net/cpm.net.xml.
+target_compile_definitions(xpmarl PRIVATE XPMARL_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
+                           XPMARL_DEFAULT_NET="${CMAKE_SOURCE_DIR}/sumo_net/cpm.net.xml")
+target_link_libraries(xpmarl PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11
                       SUMO::libsumocpp SUMO::libtracicpp Threads::Threads)
 
 # The learning code (src/rl): the only place that includes LibTorch (12 s and 1.1 GB per translation unit).

@@ -1,31 +1,44 @@
 #include "learned_controllers.h"
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {
 
-PolicySet loadOrCreate(const LearnedControllerDef& def) {
-  const int width = decisionObservationSize(def.variant);
-  if (def.policy == "random") return PolicySet::random(width, usesPriorityPolicy(def.variant), def.seed);
-  PolicySet set = PolicySet::load(def.policy);
-  const PolicyShape shape = set.shape();
-  const std::string model = modelVariantName(def.variant);
-  if (shape.decision_obs != width)
-    throw Error("policy file '" + def.policy + "': its decision actor reads " + std::to_string(shape.decision_obs) +
-                " values, " + model + " needs " + std::to_string(width));
-  if (usesPriorityPolicy(def.variant) && !shape.has_priority)
-    throw Error("policy file '" + def.policy + "': " + model + " needs a priority actor, the file has none");
-  return set;
+std::shared_ptr<PolicySet> loadOrCreate(const LearnedControllerDef& def) {
+  if (def.policy != "random") return loadPolicyFor(def.variant, def.policy);
+  return std::make_shared<PolicySet>(
+      PolicySet::random(decisionObservationSize(def.variant), usesPriorityPolicy(def.variant), def.seed));
 }
 
 }  // namespace
 
-LearnedController::LearnedController(const LearnedControllerDef& def) : def_(def), policies_(loadOrCreate(def)) {
+std::shared_ptr<PolicySet> loadPolicyFor(ModelVariant variant, const std::string& path) {
+  auto set = std::make_shared<PolicySet>(PolicySet::load(path));
+  checkPolicyFits(variant, *set, path);
+  return set;
+}
+
+void checkPolicyFits(ModelVariant variant, const PolicySet& set, const std::string& path) {
+  const PolicyShape shape = set.shape();
+  const int width = decisionObservationSize(variant);
+  const std::string model = modelVariantName(variant);
+  if (shape.decision_obs != width)
+    throw Error("policy file '" + path + "': its decision actor reads " + std::to_string(shape.decision_obs) +
+                " values, " + model + " needs " + std::to_string(width));
+  if (usesPriorityPolicy(variant) && !shape.has_priority)
+    throw Error("policy file '" + path + "': " + model + " needs a priority actor, the file has none");
+}
+
+LearnedController::LearnedController(const LearnedControllerDef& def)
+    : LearnedController(def, loadOrCreate(def)) {}
+
+LearnedController::LearnedController(const LearnedControllerDef& def, std::shared_ptr<PolicySet> policies)
+    : def_(def), policies_(std::move(policies)) {
   const DecisionSeeds seeds = decisionSeeds(def.seed);
-  decision_ = std::make_unique<TorchDecisionPolicy>(policies_, def.sample_actions, seeds.decision);
+  decision_ = std::make_unique<TorchDecisionPolicy>(*policies_, def.sample_actions, seeds.decision);
   if (usesPriorityPolicy(def.variant))
-    priority_ = std::make_unique<TorchPriorityPolicy>(policies_, def.sample_actions, seeds.priority);
+    priority_ = std::make_unique<TorchPriorityPolicy>(*policies_, def.sample_actions, seeds.priority);
   DecisionPipelineDef p;
   p.variant = def.variant;
   p.level_batched = def.level_batched;

@@ -22,9 +22,19 @@ struct LearnedControllerDef {
   bool sample_actions = false;    // draw actions and priority scores from the policies (seeded) instead of the mode
 };
 
+// Loads a policy file for `variant` and checks that it fits (checkPolicyFits). Throws Error naming the file.
+std::shared_ptr<PolicySet> loadPolicyFor(ModelVariant variant, const std::string& path);
+// Throws Error naming `path` unless the weights fit `variant`: the decision actor's observation width, and a
+// priority actor where the model needs one.
+void checkPolicyFits(ModelVariant variant, const PolicySet& set, const std::string& path);
+
 class LearnedController final : public Controller {
  public:
-  explicit LearnedController(const LearnedControllerDef& def);  // throws Error for a policy that does not fit
+  // Loads def.policy (or creates random networks from def.seed). Throws Error for a policy that does not fit.
+  explicit LearnedController(const LearnedControllerDef& def);
+  // Drives with already loaded weights (loadPolicyFor), shared with other controllers: an evaluation loads a
+  // model once for all its runs. The weights are only read; def.policy names them in name().
+  LearnedController(const LearnedControllerDef& def, std::shared_ptr<PolicySet> policies);
   std::string name() const override;
   bool isLearned() const override { return def_.policy != "random"; }
   std::vector<CavCommand> act(const XpEnv& env) override;
@@ -34,7 +44,7 @@ class LearnedController final : public Controller {
 
  private:
   LearnedControllerDef def_;
-  PolicySet policies_;
+  std::shared_ptr<PolicySet> policies_;
   std::unique_ptr<TorchDecisionPolicy> decision_;
   std::unique_ptr<TorchPriorityPolicy> priority_;
   std::unique_ptr<DecisionPipeline> pipeline_;

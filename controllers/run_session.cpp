@@ -3,8 +3,10 @@
 #include <fstream>
 #include <memory>
 
+#include "core/error.h"
 #include "core/seed.h"
 #include "event_log.h"
+#include "io/paths.h"
 #include "io/progress.h"
 
 namespace xpmarl {
@@ -73,7 +75,9 @@ Scenario resolveScenario(RunConfig& config) {
     for (const auto& f : s.additional) checkReadableFile("scenario additional", f, problems);
     if (!problems.empty()) throw ConfigError(problems);
   }
-  if (config.cav_type != "cpm_lab") s.vehicle_type = config.cav_type;
+  // An explicit type wins over the scenario's, also when it is the default's name.
+  if (!config.cav_type.empty()) s.vehicle_type = config.cav_type;
+  config.cav_type = s.vehicle_type;
   return s;
 }
 
@@ -99,7 +103,9 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
     events->reset(env, -1, 0);
   }
   RunMetrics metrics;
-  ProgressLine line(config.progress ? progress : nullptr, config.steps, "steps");
+  ProgressDef progress_def;
+  progress_def.total = config.steps;
+  ProgressLine line(config.progress ? progress : nullptr, progress_def);
   std::ofstream obs_out;
   if (!config.obs_output.empty()) {
     obs_out.open(config.obs_output, std::ios::trunc);
@@ -142,6 +148,7 @@ nlohmann::json toJson(const RunResult& r) {
                         {"collision_rate_total", m.collision_rate_total},
                         {"relative_average_speed", m.relative_average_speed},
                         {"centerline_deviation", m.centerline_deviation},
+                        {"centerline_deviation_reference", m.centerline_deviation_reference},
                         {"mean_speed", m.mean_speed},
                         {"mean_centerline_distance", m.mean_centerline_distance},
                         {"sumo_collisions", r.sumo_collisions},

@@ -33,7 +33,8 @@ struct RunResult {
 // progress: where the progress line goes (nullptr: none).
 RunResult runSession(const RunConfig& config, Controller& controller, std::ostream* progress);
 nlohmann::json toJson(const RunResult& result);
-// Fills a scenario run's agents/steps/files into config (throws ConfigError for a bad scenario).
+// Fills a scenario run's agents/steps/files and the vehicle type into config (throws ConfigError for a bad
+// scenario). An explicitly given value (non-zero agents/steps, non-empty files or cav_type) wins.
 Scenario resolveScenario(RunConfig& config);
 
 }  // namespace xpmarl

@@ -5,9 +5,10 @@
 #include <memory>
 
 #include "io/atomic_file.h"
-#include "io/run_config.h"
+#include "io/cli.h"
 #include "learned_controllers.h"
 #include "rule_based_controller.h"
+#include "run_command_line.h"
 #include "run_session.h"
 
 namespace {
@@ -45,28 +46,20 @@ void printSummary(const xpmarl::RunResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool progress_open = false;
-  try {
-    xpmarl::ParsedCommandLine parsed = xpmarl::parseCommandLine(std::vector<std::string>(argv + 1, argv + argc));
-    if (parsed.help) {
-      std::cout << xpmarl::usage();
+  return xpmarl::runProgram("xpmarl-sumo", [&] {
+    const xpmarl::RunCommandLine command_line =
+        xpmarl::parseRunCommandLine(std::vector<std::string>(argv + 1, argv + argc));
+    if (command_line.help) {
+      std::cout << command_line.help_text;
       return 0;
     }
-    const xpmarl::RunConfig& config = parsed.config;
+    const xpmarl::RunConfig& config = command_line.config;
     xpmarl::useTorchThreads(1);  // one CAV step is a few tiny passes: threads would only add overhead
     auto controller = makeController(config);
-    progress_open = config.progress;
     xpmarl::RunResult result = xpmarl::runSession(config, *controller, &std::cerr);
     printSummary(result);
     if (!config.metrics_output.empty())
       xpmarl::writeFileAtomically(config.metrics_output, xpmarl::toJson(result).dump(2) + "\n");
     return 0;
-  } catch (const xpmarl::ConfigError& e) {
-    for (const auto& p : e.problems) std::cerr << "xpmarl-sumo: error: " << p << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    // A progress line may be open on stderr: end it before the error.
-    std::cerr << (progress_open ? "\n" : "") << "xpmarl-sumo: error: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }

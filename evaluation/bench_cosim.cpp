@@ -3,7 +3,7 @@
 //      placement, SUMO step, collision checks, respawns);
 //   2. 15 CAVs on the 40 loop routes, the same;
 //   3. bare SUMO: 15 SUMO-driven vehicles on the loop routes, nothing else, through the same bridge.
-// usage: xpmarl-bench-cosim [--net-dir DIR] [--steps N] [--json FILE]
+// usage: xpmarl-bench-cosim [--net-dir DIR] [--steps N] [--metrics-output FILE]
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/cli.h"
 #include "rule_based_controller.h"
 #include "run_session.h"
 
@@ -62,38 +63,39 @@ Measured bareSumo(const std::string& dir, int vehicles, int steps) {
   return {"bare SUMO, 15 SUMO-driven vehicles on the loops", vehicles, steps, s};
 }
 
+int benchmark(int argc, char** argv) {
+  std::string dir = XPMARL_DEFAULT_NET_DIR, metrics_output;
+  int steps = 6000;
+  CLI::App app("Co-simulation throughput on the CPM network: CAVs under the rule-based controller on the "
+               "intersection and loop routes, and bare SUMO with 15 SUMO-driven vehicles.",
+               "xpmarl-bench-cosim");
+  xpmarl::configureApp(app);
+  app.add_option("--net-dir", dir, "directory of cpm.net.xml, its routes and cpm_vtypes.add.xml")
+      ->type_name("DIR")
+      ->check(xpmarl::existingDirectory());
+  app.add_option("--steps", steps, "control steps per case")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_option("--metrics-output", metrics_output, "the rows as JSON")
+      ->type_name("FILE")
+      ->check(xpmarl::outputFile());
+  if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;
+  std::vector<Measured> rows{
+      coSimulation("co-simulation, CAVs on the intersection routes", dir, "cpm_intersection.rou.xml", 4, steps),
+      coSimulation("co-simulation, CAVs on the loop routes", dir, "cpm_loops.rou.xml", 15, steps),
+      bareSumo(dir, 15, steps)};
+  nlohmann::json j = nlohmann::json::array();
+  std::printf("%-48s %7s %7s %12s %16s\n", "case", "agents", "steps", "steps/s", "agent-steps/s");
+  for (const Measured& m : rows) {
+    const double rate = m.steps / m.seconds;
+    std::printf("%-48s %7d %7d %12.0f %16.0f\n", m.name.c_str(), m.agents, m.steps, rate, rate * m.agents);
+    j.push_back({{"case", m.name}, {"agents", m.agents}, {"steps", m.steps}, {"seconds", m.seconds},
+                 {"steps_per_s", rate}, {"agent_steps_per_s", rate * m.agents}});
+  }
+  if (!metrics_output.empty()) xpmarl::writeFileAtomically(metrics_output, j.dump(2) + "\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dir = XPMARL_DEFAULT_NET_DIR, json_out;
-  int steps = 6000;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--net-dir" && i + 1 < argc) dir = argv[++i];
-    else if (a == "--steps" && i + 1 < argc) steps = std::stoi(argv[++i]);
-    else if (a == "--json" && i + 1 < argc) json_out = argv[++i];
-    else {
-      std::cerr << "usage: xpmarl-bench-cosim [--net-dir DIR] [--steps N] [--json FILE]\n";
-      return 2;
-    }
-  }
-  try {
-    std::vector<Measured> rows{
-        coSimulation("co-simulation, CAVs on the intersection routes", dir, "cpm_intersection.rou.xml", 4, steps),
-        coSimulation("co-simulation, CAVs on the loop routes", dir, "cpm_loops.rou.xml", 15, steps),
-        bareSumo(dir, 15, steps)};
-    nlohmann::json j = nlohmann::json::array();
-    std::printf("%-48s %7s %7s %12s %16s\n", "case", "agents", "steps", "steps/s", "agent-steps/s");
-    for (const Measured& m : rows) {
-      const double rate = m.steps / m.seconds;
-      std::printf("%-48s %7d %7d %12.0f %16.0f\n", m.name.c_str(), m.agents, m.steps, rate, rate * m.agents);
-      j.push_back({{"case", m.name}, {"agents", m.agents}, {"steps", m.steps}, {"seconds", m.seconds},
-                   {"steps_per_s", rate}, {"agent_steps_per_s", rate * m.agents}});
-    }
-    if (!json_out.empty()) xpmarl::writeFileAtomically(json_out, j.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::cerr << "xpmarl-bench-cosim: error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  return xpmarl::runProgram("xpmarl-bench-cosim", [&] { return benchmark(argc, argv); });
 }

@@ -2,7 +2,8 @@
 // For each scenario, P worker processes (each with its own embedded SUMO and XpEnv) step with uniformly
 // random actions for a fixed wall-clock budget; episodes that end are reset. Reported: env-steps/s and
 // agent-steps/s summed over the processes.
-// usage: xpmarl-bench-env [--seconds S] [--processes 1,2] [--scenarios cpm_intersection,cpm_full] [--json FILE]
+// usage: xpmarl-bench-env [--seconds S] [--processes 1,2] [--scenario cpm_intersection,cpm_full]
+//                         [--metrics-output FILE]
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +19,7 @@
 
 #include "env/xp_env.h"
 #include "io/atomic_file.h"
+#include "io/cli.h"
 
 namespace {
 
@@ -89,48 +91,50 @@ Count runParallel(const std::string& scenario, double seconds, int processes) {
   return total;
 }
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string x; std::getline(in, x, ',');) out.push_back(x);
-  return out;
+int benchmark(int argc, char** argv) {
+  double seconds = 10;
+  std::vector<std::string> scenarios{"cpm_intersection", "cpm_full"};
+  std::vector<int> processes{1, 2};
+  std::string metrics_output;
+  CLI::App app("Environment throughput: XpEnv steps with uniformly random actions for a wall-clock budget, in 1 "
+               "or more processes (one embedded SUMO each); env-steps/s and agent-steps/s summed over them.",
+               "xpmarl-bench-env");
+  xpmarl::configureApp(app);
+  app.add_option("--seconds", seconds, "wall-clock budget per measurement")
+      ->type_name("S")
+      ->check(xpmarl::numberAbove(0));
+  app.add_option("--processes", processes, "process counts to measure, comma-separated")
+      ->type_name("N,...")
+      ->delimiter(',')
+      ->check(xpmarl::integerAtLeast(1));
+  app.add_option("--scenario", scenarios, "scenarios to measure (names or files), comma-separated or repeated")
+      ->type_name("NAME,...")
+      ->delimiter(',');
+  app.add_option("--metrics-output", metrics_output, "the rows as JSON")
+      ->type_name("FILE")
+      ->check(xpmarl::outputFile());
+  if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;
+  // Every scenario is loaded (and so checked) before the first measurement.
+  std::vector<int> agents;
+  for (const std::string& sc : scenarios) agents.push_back(xpmarl::loadScenario(sc, XPMARL_SCENARIO_DIR).agents);
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("%-18s %9s %7s %14s %16s\n", "scenario", "processes", "agents", "env-steps/s", "agent-steps/s");
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    for (int p : processes) {
+      const Count c = runParallel(scenarios[s], seconds, p);
+      const double rate = c.steps / c.seconds;
+      std::printf("%-18s %9d %7d %14.0f %16.0f\n", scenarios[s].c_str(), p, agents[s], rate, rate * agents[s]);
+      rows.push_back({{"scenario", scenarios[s]}, {"processes", p}, {"agents", agents[s]}, {"env_steps", c.steps},
+                      {"seconds", c.seconds}, {"env_steps_per_s", rate}, {"agent_steps_per_s", rate * agents[s]}});
+    }
+  }
+  if (!metrics_output.empty()) xpmarl::writeFileAtomically(metrics_output, rows.dump(2) + "\n");
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  double seconds = 10;
-  std::vector<std::string> scenarios{"cpm_intersection", "cpm_full"};
-  std::vector<std::string> processes{"1", "2"};
-  std::string json_out;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--seconds" && i + 1 < argc) seconds = std::stod(argv[++i]);
-    else if (a == "--processes" && i + 1 < argc) processes = split(argv[++i]);
-    else if (a == "--scenarios" && i + 1 < argc) scenarios = split(argv[++i]);
-    else if (a == "--json" && i + 1 < argc) json_out = argv[++i];
-    else {
-      std::cerr << "usage: xpmarl-bench-env [--seconds S] [--processes 1,2] [--scenarios A,B] [--json FILE]\n";
-      return 2;
-    }
-  }
-  try {
-    nlohmann::json rows = nlohmann::json::array();
-    std::printf("%-18s %9s %7s %14s %16s\n", "scenario", "processes", "agents", "env-steps/s", "agent-steps/s");
-    for (const std::string& sc : scenarios) {
-      const int agents = xpmarl::loadScenario(sc, XPMARL_SCENARIO_DIR).agents;
-      for (const std::string& p : processes) {
-        const Count c = runParallel(sc, seconds, std::stoi(p));
-        const double rate = c.steps / c.seconds;
-        std::printf("%-18s %9s %7d %14.0f %16.0f\n", sc.c_str(), p.c_str(), agents, rate, rate * agents);
-        rows.push_back({{"scenario", sc}, {"processes", std::stoi(p)}, {"agents", agents}, {"env_steps", c.steps},
-                        {"seconds", c.seconds}, {"env_steps_per_s", rate}, {"agent_steps_per_s", rate * agents}});
-      }
-    }
-    if (!json_out.empty()) xpmarl::writeFileAtomically(json_out, rows.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::cerr << "xpmarl-bench-env: error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  return xpmarl::runProgram("xpmarl-bench-env", [&] { return benchmark(argc, argv); });
 }

@@ -7,7 +7,7 @@
 // (one pass per dependency level) and, for comparison, opponent modelling (M3, two passes of all agents).
 // It also reports the largest difference between level-batched and sequential actions on the same inputs
 // (0 expected: every pass runs on the full agent batch, each agent at its own row).
-// usage: xpmarl-bench-xp [--steps N] [--seed S] [--json FILE]
+// usage: xpmarl-bench-xp [--steps N] [--seed S] [--metrics-output FILE]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/cli.h"
 #include "rl/torch_policy.h"
 #include "xp/action_propagator.h"
 #include "xp/opponent_modeling.h"
@@ -119,48 +120,45 @@ Measured run(int n, Mode mode, int steps, std::uint64_t seed) {
   return m;
 }
 
+int benchmark(int argc, char** argv) {
+  std::string metrics_output;
+  int steps = 1000;
+  std::uint64_t seed = 1;
+  CLI::App app("XP-MARL decision latency per step (priority pass, rank, decision passes with action "
+               "propagation) for 15 and 200 agents: sequential, level-batched, opponent modelling.",
+               "xpmarl-bench-xp");
+  xpmarl::configureApp(app);
+  app.add_option("--steps", steps, "measured steps per case")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_option("--seed", seed, "seed of the networks and the random inputs, 0 .. 2^64-1")
+      ->type_name("N")
+      ->check(xpmarl::unsignedInteger());
+  app.add_option("--metrics-output", metrics_output, "the rows as JSON")
+      ->type_name("FILE")
+      ->check(xpmarl::outputFile());
+  if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;
+  xpmarl::useTorchThreads(1);
+  std::vector<Measured> rows;
+  for (int n : {15, 200})
+    for (Mode mode : {Mode::Sequential, Mode::LevelBatched, Mode::OpponentModeling})
+      rows.push_back(run(n, mode, steps, seed));
+  nlohmann::json j = nlohmann::json::array();
+  std::printf("%-7s %-19s %6s %11s %10s %10s %11s %10s %10s %13s\n", "agents", "mode", "steps", "passes_mean",
+              "passes_max", "batch_mean", "median_us", "p95_us", "mean_us", "max|a-a_seq|");
+  for (const Measured& m : rows) {
+    std::printf("%-7d %-19s %6d %11.2f %10d %10.1f %11.1f %10.1f %10.1f %13.3g\n", m.agents, modeName(m.mode),
+                m.steps, m.passes_mean, m.passes_max, m.max_batch_mean, m.median_us, m.p95_us, m.mean_us,
+                m.max_abs_diff);
+    j.push_back({{"agents", m.agents}, {"mode", modeName(m.mode)}, {"steps", m.steps},
+                 {"passes_mean", m.passes_mean}, {"passes_max", m.passes_max},
+                 {"max_batch_mean", m.max_batch_mean}, {"median_us", m.median_us}, {"p95_us", m.p95_us},
+                 {"mean_us", m.mean_us}, {"max_abs_action_diff_vs_sequential", m.max_abs_diff}});
+  }
+  if (!metrics_output.empty()) xpmarl::writeFileAtomically(metrics_output, j.dump(2) + "\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string json_out;
-  int steps = 1000;
-  std::uint64_t seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--steps" && i + 1 < argc) steps = std::stoi(argv[++i]);
-    else if (a == "--seed" && i + 1 < argc) seed = std::stoull(argv[++i]);
-    else if (a == "--json" && i + 1 < argc) json_out = argv[++i];
-    else {
-      std::cerr << "usage: xpmarl-bench-xp [--steps N] [--seed S] [--json FILE]\n";
-      return 2;
-    }
-  }
-  if (steps < 1) {
-    std::cerr << "xpmarl-bench-xp: error: --steps must be >= 1\n";
-    return 2;
-  }
-  try {
-    xpmarl::useTorchThreads(1);
-    std::vector<Measured> rows;
-    for (int n : {15, 200})
-      for (Mode mode : {Mode::Sequential, Mode::LevelBatched, Mode::OpponentModeling})
-        rows.push_back(run(n, mode, steps, seed));
-    nlohmann::json j = nlohmann::json::array();
-    std::printf("%-7s %-19s %6s %11s %10s %10s %11s %10s %10s %13s\n", "agents", "mode", "steps", "passes_mean",
-                "passes_max", "batch_mean", "median_us", "p95_us", "mean_us", "max|a-a_seq|");
-    for (const Measured& m : rows) {
-      std::printf("%-7d %-19s %6d %11.2f %10d %10.1f %11.1f %10.1f %10.1f %13.3g\n", m.agents, modeName(m.mode),
-                  m.steps, m.passes_mean, m.passes_max, m.max_batch_mean, m.median_us, m.p95_us, m.mean_us,
-                  m.max_abs_diff);
-      j.push_back({{"agents", m.agents}, {"mode", modeName(m.mode)}, {"steps", m.steps},
-                   {"passes_mean", m.passes_mean}, {"passes_max", m.passes_max},
-                   {"max_batch_mean", m.max_batch_mean}, {"median_us", m.median_us}, {"p95_us", m.p95_us},
-                   {"mean_us", m.mean_us}, {"max_abs_action_diff_vs_sequential", m.max_abs_diff}});
-    }
-    if (!json_out.empty()) xpmarl::writeFileAtomically(json_out, j.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    std::cerr << "xpmarl-bench-xp: error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  return xpmarl::runProgram("xpmarl-bench-xp", [&] { return benchmark(argc, argv); });
 }

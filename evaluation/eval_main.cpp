@@ -1,165 +1,193 @@
-// xpmarl-eval: the paper's evaluation protocol (SPEC §6.2, §8) for one or more models.
-// Each model runs `--runs` independent episodes of the testing scenario (default cpm_full: 15 agents, 1,199
-// recorded steps of a 1,200-step episode, colliding agents re-spawned), seeds 0..runs-1. Per metric, the
-// single largest and smallest run are dropped and the median (and mean) of the rest is reported.
-// usage: xpmarl-eval --model rule --model m1:models/m1.pt [--model m2:models/m2.pt] [--runs 32]
-//                    [--scenario cpm_full] [--background N] [--sample-actions] [--stale-respawn-observation]
-//                    [--json FILE] [--markdown FILE]
-// --sample-actions draws the learned models' actions from their distributions (seeded per run) instead of
-// the mode; the reference's evaluation may have sampled (SPEC §7.1), so both are worth reporting.
-// --stale-respawn-observation uses the reference's step order (SPEC §9.2) for every model.
+// xpmarl-eval: the paper's evaluation protocol (SPEC §6.2, §8, eval_protocol.h) for one or more models, each
+// a --controller as xpmarl-sumo names it. Everything is checked before the first run (every model's policy
+// file is loaded then, once); the runs run in --jobs parallel processes (eval_jobs.h) with the results of one.
+// Writes the medians as Markdown on stdout (and --markdown), the report with every per-run value as JSON
+// (--metrics-output), the per-run values as CSV (--runs-output) and the violin plots as PNG (--figures).
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "core/error.h"
+#include "eval_figures.h"
+#include "eval_jobs.h"
+#include "eval_protocol.h"
 #include "io/atomic_file.h"
-#include "io/option_int.h"
-#include "learned_controllers.h"
-#include "rule_based_controller.h"
+#include "io/cli.h"
+#include "io/paths.h"
+#include "rl/torch_policy.h"
 #include "run_session.h"
 
 namespace {
 
-struct ModelSpec {
-  std::string controller;  // rule, m1..m5
-  std::string policy;      // for m1..m5: a file or "random"
-  std::string label() const { return policy.empty() ? controller : controller + ":" + policy; }
-};
+namespace fs = std::filesystem;
 
-std::unique_ptr<xpmarl::Controller> makeController(const ModelSpec& m, std::uint64_t seed, bool sample) {
-  if (m.controller == "rule") return std::make_unique<xpmarl::RuleBasedController>();
-  xpmarl::LearnedControllerDef def;
-  def.variant = xpmarl::parseModelVariant(m.controller);
-  def.policy = m.policy;
-  def.seed = seed;
-  def.sample_actions = sample;
-  return std::make_unique<xpmarl::LearnedController>(def);
+// NAME[:POLICY] with NAME one of xpmarl-sumo's controllers; the rule-based baseline takes no policy.
+CLI::Validator modelSpec() {
+  return CLI::Validator(
+      [](std::string& spec) {
+        const std::size_t colon = spec.find(':');
+        const std::string name = spec.substr(0, colon);
+        if (std::string p = xpmarl::controllerNameProblem(name); !p.empty()) return p;
+        if (colon == std::string::npos) return std::string();
+        if (name == "rule") return std::string("'" + spec + "': the rule-based controller uses no policy");
+        if (colon + 1 == spec.size()) return std::string("'" + spec + "': an empty POLICY");
+        return std::string();
+      },
+      "");
 }
 
-// SPEC §6.2: drop the single max and min, then the median of the rest.
-struct Stat {
-  double median = 0, mean = 0;
-};
-Stat trimmed(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  if (v.size() > 2) v = std::vector<double>(v.begin() + 1, v.end() - 1);
-  Stat s;
-  if (v.empty()) return s;
-  const std::size_t n = v.size();
-  s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  for (double x : v) s.mean += x / static_cast<double>(n);
-  return s;
+// A directory that exists or can be created in an existing one.
+CLI::Validator figuresDirectory() {
+  return CLI::Validator(
+      [](std::string& dir) {
+        std::error_code ec;
+        if (fs::is_directory(dir, ec)) return std::string();
+        if (fs::exists(dir, ec)) return "'" + dir + "': not a directory";
+        const std::string parent = fs::path(dir).lexically_normal().parent_path().string();
+        if (!parent.empty() && !fs::is_directory(parent, ec))
+          return "'" + dir + "': directory '" + parent + "' does not exist";
+        return std::string();
+      },
+      "");
+}
+
+xpmarl::EvalModel modelOf(const std::string& spec, const std::string& models_dir, std::vector<std::string>& problems) {
+  xpmarl::EvalModel m;
+  m.label = spec;
+  const std::size_t colon = spec.find(':');
+  m.controller = spec.substr(0, colon);
+  if (m.controller == "rule") return m;
+  if (colon != std::string::npos) {
+    m.policy = spec.substr(colon + 1);
+  } else {
+    m.policy = models_dir + "/" + m.controller + ".pt";
+    if (!xpmarl::isRegularFile(m.policy))
+      problems.push_back("--controller " + spec + ": no trained policy '" + m.policy + "'; give " + m.controller +
+                         ":FILE (or " + m.controller + ":random for untrained networks)");
+  }
+  return m;
+}
+
+void appendProblems(const std::function<void()>& check, std::vector<std::string>& problems) {
+  try {
+    check();
+  } catch (const xpmarl::ConfigError& e) {
+    problems.insert(problems.end(), e.problems.begin(), e.problems.end());
+  }
+}
+
+int evaluate(int argc, char** argv) {
+  xpmarl::EvalProtocol protocol;
+  std::vector<std::string> controllers;
+  std::string models_dir = xpmarl::defaultModelsDir();
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string metrics_output, markdown, runs_output, figures, reference_medians, run_jobs;
+  bool quiet = false;
+
+  CLI::App app("The paper's evaluation protocol: each model runs --runs episodes of the testing scenario with "
+               "seeds 0..runs-1; per metric the largest and smallest run are dropped and the median (and mean) of "
+               "the rest is reported. The medians are printed as a Markdown table.",
+               "xpmarl-eval");
+  xpmarl::configureApp(app);
+  app.add_option("--controller", controllers,
+                 "a model to evaluate (repeatable), NAME[:POLICY]: NAME as in xpmarl-sumo (rule, m1..m5), POLICY a "
+                 "policy file or random; default: <models-dir>/NAME.pt")
+      ->type_name("NAME[:POLICY]")
+      ->default_str("")
+      ->check(modelSpec());
+  app.add_option("--runs", protocol.runs, "runs per model, seeds 0..runs-1 (at least 3: the max and min are dropped)")
+      ->type_name("N")
+      ->check(xpmarl::integerAtLeast(3));
+  app.add_option("--scenario", protocol.scenario, "the testing scenario (a name or a scenario JSON file)")
+      ->type_name("NAME|FILE");
+  app.add_option("--background", protocol.background, "SUMO-driven vehicles kept on the net")
+      ->type_name("N")
+      ->check(xpmarl::integerAtLeast(0));
+  app.add_flag("--sample-actions", protocol.sample_actions,
+               "learned models: sample actions and priority scores (seeded per run) instead of the mode");
+  app.add_flag("--stale-respawn-observation", protocol.stale_respawn_observation,
+               "the reference's step order (SPEC §9.2) for every model");
+  app.add_option("--models-dir", models_dir, "where NAME.pt is looked up for a model without POLICY")
+      ->type_name("DIR");
+  app.add_option("--jobs", jobs, "runs in parallel, each worker a process with its own SUMO (default: the cores)")
+      ->type_name("N")
+      ->check(xpmarl::integerAtLeast(1));
+  app.add_option("--metrics-output", metrics_output, "the report as JSON, with every per-run value")
+      ->type_name("FILE")
+      ->check(xpmarl::outputFile());
+  app.add_option("--markdown", markdown, "the Markdown table of medians")->type_name("FILE")->check(xpmarl::outputFile());
+  app.add_option("--runs-output", runs_output, "the per-run values as CSV: model, seed, every metric")
+      ->type_name("FILE")
+      ->check(xpmarl::outputFile());
+  CLI::Option* figures_option =
+      app.add_option("--figures", figures,
+                     "violin plots per metric as DIR/<metric>.png (created if needed), drawn by "
+                     "evaluation/plot_eval.py with /usr/bin/python3 and matplotlib")
+          ->type_name("DIR")
+          ->check(figuresDirectory());
+  app.add_option("--reference-medians", reference_medians,
+                 "with --figures: reference medians per model as markers (format: evaluation/plot_eval.py)")
+      ->type_name("FILE")
+      ->check(xpmarl::inputFile())
+      ->needs(figures_option);
+  app.add_flag("--quiet", quiet, "no progress line");
+  app.add_option("--run-jobs", run_jobs, "internal: run a worker's share of the runs")->group("");
+  if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;
+  xpmarl::useTorchThreads(1);  // one step is a few tiny passes: threads would only add overhead
+  if (!run_jobs.empty()) return xpmarl::runEvaluationWorker(run_jobs);
+
+  // Every problem before the first run.
+  std::vector<std::string> problems;
+  if (controllers.empty()) throw xpmarl::ConfigError({"give at least one --controller (rule, or m1..m5[:POLICY])"});
+  for (const std::string& spec : controllers) protocol.models.push_back(modelOf(spec, models_dir, problems));
+  appendProblems(
+      [&] {
+        xpmarl::RunConfig c = xpmarl::runConfigFor(protocol, protocol.models.front(), 0);
+        xpmarl::resolveScenario(c);
+      },
+      problems);
+  std::unique_ptr<xpmarl::EvalRunner> runner;
+  if (problems.empty()) appendProblems([&] { runner = std::make_unique<xpmarl::EvalRunner>(protocol); }, problems);
+  if (!figures.empty())
+    if (const std::string p = xpmarl::figuresProblem(reference_medians); !p.empty()) problems.push_back("--figures: " + p);
+  if (!problems.empty()) throw xpmarl::ConfigError(problems);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto results = xpmarl::runEvaluation(protocol, *runner, jobs, quiet ? nullptr : &std::cerr);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json report = xpmarl::evalReport(protocol, results);
+  const std::string md = xpmarl::evalMarkdown(report);
+  std::cout << md;
+  if (!metrics_output.empty()) xpmarl::writeFileAtomically(metrics_output, report.dump(2) + "\n");
+  if (!markdown.empty()) xpmarl::writeFileAtomically(markdown, md);
+  if (!runs_output.empty()) xpmarl::writeFileAtomically(runs_output, xpmarl::evalRunsCsv(report));
+  if (!figures.empty()) {
+    fs::create_directories(figures);
+    std::string csv = runs_output;
+    if (csv.empty()) {  // the script reads the CSV: a scratch copy beside the figures, removed after
+      csv = (fs::path(figures) / ".runs.csv").string();
+      xpmarl::writeFileAtomically(csv, xpmarl::evalRunsCsv(report));
+    }
+    xpmarl::drawFigures(csv, figures, reference_medians);
+    if (runs_output.empty()) fs::remove(csv);
+  }
+  if (!quiet) {
+    const int processes = std::min(jobs, static_cast<int>(protocol.models.size()) * protocol.runs);
+    std::fprintf(stderr, "xpmarl-eval: %zu models x %d runs in %.1f s (%s)\n", protocol.models.size(), protocol.runs,
+                 seconds, processes == 1 ? "in this process" : (std::to_string(processes) + " worker processes").c_str());
+  }
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<ModelSpec> models;
-  int runs = 32, background = 0;
-  bool sample = false, stale = false;
-  std::string scenario = "cpm_full", json_out, md_out;
-  try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw xpmarl::Error("option '" + a + "' needs a value");
-        return argv[++i];
-      };
-      if (a == "--model") {
-        const std::string v = value();
-        const std::size_t colon = v.find(':');
-        models.push_back({v.substr(0, colon), colon == std::string::npos ? "" : v.substr(colon + 1)});
-      } else if (a == "--runs") {
-        runs = xpmarl::parseOptionInt(a, value(), 0);
-      } else if (a == "--background") {
-        background = xpmarl::parseOptionInt(a, value(), 0);
-      } else if (a == "--sample-actions") {
-        sample = true;
-      } else if (a == "--stale-respawn-observation") {
-        stale = true;
-      } else if (a == "--scenario") {
-        scenario = value();
-      } else if (a == "--json") {
-        json_out = value();
-      } else if (a == "--markdown") {
-        md_out = value();
-      } else {
-        throw xpmarl::Error("unknown option '" + a + "'");
-      }
-    }
-    if (models.empty()) throw xpmarl::Error("give at least one --model (rule, or m1..m5:POLICY)");
-    if (runs < 3) throw xpmarl::Error("--runs must be at least 3 (the max and min are dropped)");
-    for (const ModelSpec& m : models)
-      if (m.controller != "rule" && m.policy.empty())
-        throw xpmarl::Error("--model " + m.controller + " needs a policy: " + m.controller + ":FILE");
-    xpmarl::useTorchThreads(1);
-
-    const std::vector<std::string> keys{"collision_rate_agent_agent", "collision_rate_agent_lane",
-                                        "collision_rate_total", "relative_average_speed",
-                                        "centerline_deviation", "collision_rate_agent_vehicle"};
-    nlohmann::json report{{"scenario", scenario}, {"runs", runs}, {"background", background},
-                          {"sample_actions", sample},
-                          {"stale_respawn_observation", stale},
-                          {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
-                          {"models", nlohmann::json::array()}};
-    for (const ModelSpec& m : models) {
-      std::vector<std::vector<double>> values(keys.size());
-      nlohmann::json per_run = nlohmann::json::array();
-      std::string name;
-      bool learned = false;
-      for (int seed = 0; seed < runs; ++seed) {
-        xpmarl::RunConfig c;
-        c.scenario = scenario;
-        c.agents = 0;
-        c.steps = 0;
-        c.seed = static_cast<std::uint64_t>(seed);
-        c.background = background;
-        c.controller = m.controller;
-        c.policy = m.policy;
-        c.sample_actions = sample && m.controller != "rule";
-        c.stale_respawn_observation = stale;
-        c.progress = false;
-        auto controller = makeController(m, c.seed, sample);
-        name = controller->name();
-        learned = controller->isLearned();
-        const nlohmann::json r = xpmarl::toJson(xpmarl::runSession(c, *controller, nullptr));
-        for (std::size_t k = 0; k < keys.size(); ++k) values[k].push_back(r[keys[k]].get<double>());
-        per_run.push_back({{"seed", seed}, {"steps", r["steps"]}, {"collision_rate_total", r["collision_rate_total"]},
-                           {"relative_average_speed", r["relative_average_speed"]}});
-        std::fprintf(stderr, "\r%s: run %d/%d", m.label().c_str(), seed + 1, runs);
-      }
-      std::fprintf(stderr, "\n");
-      nlohmann::json entry{{"model", m.label()}, {"controller", name}, {"learned_policy", learned}, {"runs", per_run}};
-      for (std::size_t k = 0; k < keys.size(); ++k) {
-        const Stat s = trimmed(values[k]);
-        entry[keys[k]] = {{"median", s.median}, {"mean", s.mean}};
-      }
-      report["models"].push_back(entry);
-    }
-
-    std::string md = "| model | CR A-A (%) | CR A-L (%) | CR total (%) | rel. avg. speed (%) | CD (%) | learned |\n"
-                     "|---|---|---|---|---|---|---|\n";
-    for (const auto& e : report["models"]) {
-      char row[512];
-      std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %.2f | %.2f | %s |\n",
-                    e["model"].get<std::string>().c_str(), e["collision_rate_agent_agent"]["median"].get<double>(),
-                    e["collision_rate_agent_lane"]["median"].get<double>(),
-                    e["collision_rate_total"]["median"].get<double>(),
-                    e["relative_average_speed"]["median"].get<double>(),
-                    e["centerline_deviation"]["median"].get<double>(), e["learned_policy"].get<bool>() ? "yes" : "no");
-      md += row;
-    }
-    std::cout << md;
-    if (!json_out.empty()) xpmarl::writeFileAtomically(json_out, report.dump(2) + "\n");
-    if (!md_out.empty()) xpmarl::writeFileAtomically(md_out, md);
-  } catch (const std::exception& e) {
-    std::cerr << "xpmarl-eval: error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  return xpmarl::runProgram("xpmarl-eval", [&] { return evaluate(argc, argv); });
 }

@@ -8,6 +8,8 @@ target_link_libraries(xpmarl_tests PRIVATE xpmarl_controllers GTest::gtest GTest
 target_compile_definitions(xpmarl_tests PRIVATE
   XPMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   XPMARL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+# The program tests (xpmarl_sumo_*, xpmarl_eval_*, program_cli_*) run the built binaries.
+add_dependencies(xpmarl_tests xpmarl-sumo xpmarl-eval xpmarl-train xpmarl-bench-env xpmarl-bench-cosim xpmarl-bench-xp)
 # Every test in its own process: libsumo holds one simulation per process.
 gtest_discover_tests(xpmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

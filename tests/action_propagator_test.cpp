@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "xp/random_priority.h"
 
 namespace xpmarl {

@@ -5,7 +5,7 @@
 #include <array>
 #include <cmath>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

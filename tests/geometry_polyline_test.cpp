@@ -1,4 +1,4 @@
-#include "geometry/error.h"
+#include "core/error.h"
 #include "geometry/polyline.h"
 #include "geometry/vec2.h"
 

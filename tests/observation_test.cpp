@@ -1,6 +1,6 @@
 #include "env/observation.h"
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

@@ -1,3 +1,4 @@
+// xpmarl-sumo's command line (controllers/run_command_line.h) and the RunConfig checks behind it.
 #include "io/run_config.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "core/error.h"
+#include "run_command_line.h"
+#include "run_session.h"
 
 namespace xpmarl {
 namespace {
@@ -30,10 +35,10 @@ std::string writeFile(const std::string& path, const std::string& text) {
   return path;
 }
 
-// parseCommandLine's problems, or an empty list if it accepted the arguments.
+// parseRunCommandLine's problems, or an empty list if it accepted the arguments.
 std::vector<std::string> problemsOf(const std::vector<std::string>& args) {
   try {
-    parseCommandLine(args);
+    parseRunCommandLine(args);
   } catch (const ConfigError& e) {
     return e.problems;
   }
@@ -56,7 +61,7 @@ NetDir netWithDefaultRoutes() {
 
 TEST(RunConfigTest, DefaultsWithAValidNet) {
   const NetDir d = netWithDefaultRoutes();
-  const ParsedCommandLine p = parseCommandLine({"--net", d.net});
+  const RunCommandLine p = parseRunCommandLine({"--net", d.net});
   EXPECT_FALSE(p.help);
   const RunConfig& c = p.config;
   EXPECT_EQ(c.net, d.net);
@@ -76,14 +81,25 @@ TEST(RunConfigTest, DefaultsWithAValidNet) {
   EXPECT_EQ(c.sumo_port, 0);
   EXPECT_EQ(c.sumo_host, "127.0.0.1");
   EXPECT_TRUE(c.vmas_drag);
-  EXPECT_EQ(c.cav_type, "cpm_lab");
+  EXPECT_EQ(c.cav_type, "");  // the scenario's (cpm_lab for a generic run), filled in when the run starts
   EXPECT_TRUE(c.progress);
+}
+
+TEST(RunConfigTest, NoArgumentsDriveTheShippedCpmNetwork) {
+  const RunConfig c = parseRunCommandLine({}).config;
+  EXPECT_EQ(c.net, defaultNet());
+  EXPECT_EQ(defaultNet(), XPMARL_SOURCE_DIR "/sumo_net/cpm.net.xml");
+  EXPECT_EQ(c.routes, Lines{XPMARL_SOURCE_DIR "/sumo_net/cpm_loops.rou.xml"});
+  EXPECT_EQ(c.additional, Lines{XPMARL_SOURCE_DIR "/sumo_net/cpm_vtypes.add.xml"});
+  EXPECT_EQ(c.agents, 15);
+  EXPECT_EQ(c.steps, 1200);
+  EXPECT_EQ(c.controller, "m1");
 }
 
 TEST(RunConfigTest, DefaultAdditionalFileBesideTheNet) {
   const NetDir d = netWithDefaultRoutes();
   const std::string vtypes = writeFile(d.dir + "/cpm_vtypes.add.xml", "<additional/>\n");
-  const RunConfig c = parseCommandLine({"--net=" + d.net}).config;
+  const RunConfig c = parseRunCommandLine({"--net=" + d.net}).config;
   EXPECT_EQ(c.routes, Lines{d.routes});
   EXPECT_EQ(c.additional, Lines{vtypes});
 }
@@ -94,14 +110,14 @@ TEST(RunConfigTest, RoutesRequiredWithoutTheDefaultFile) {
   EXPECT_EQ(problemsOf({"--net", net}), Lines{"--routes is required for this network (SUMO route files)"});
   // An explicit route file replaces the default.
   const std::string routes = writeFile(dir + "/mine.rou.xml", "<routes/>\n");
-  EXPECT_EQ(parseCommandLine({"--net", net, "--routes", routes}).config.routes, Lines{routes});
+  EXPECT_EQ(parseRunCommandLine({"--net", net, "--routes", routes}).config.routes, Lines{routes});
 }
 
 TEST(RunConfigTest, EveryOptionWithSeparateValues) {
   const NetDir d = netWithDefaultRoutes();
   const std::string r2 = writeFile(d.dir + "/b.rou.xml", "<routes/>\n");
   const std::string add = writeFile(d.dir + "/t.add.xml", "<additional/>\n");
-  const RunConfig c = parseCommandLine({"--net", d.net, "--routes", d.routes + "," + r2, "--additional", add,
+  const RunConfig c = parseRunCommandLine({"--net", d.net, "--routes", d.routes + "," + r2, "--additional", add,
                                         "--agents", "3", "--steps", "10", "--seed", "42", "--controller", "rule",
                                         "--background", "4", "--fcd-output", d.dir + "/fcd.xml",
                                         "--metrics-output", d.dir + "/m.json", "--sumo-log", d.dir + "/sumo.log",
@@ -131,7 +147,7 @@ TEST(RunConfigTest, EveryOptionWithEqualsValues) {
   const NetDir d = netWithDefaultRoutes();
   const std::string r2 = writeFile(d.dir + "/b.rou.xml", "<routes/>\n");
   const std::string add = writeFile(d.dir + "/t.add.xml", "<additional/>\n");
-  const RunConfig c = parseCommandLine({"--net=" + d.net, "--routes=" + r2 + ",," + d.routes, "--additional=" + add,
+  const RunConfig c = parseRunCommandLine({"--net=" + d.net, "--routes=" + r2 + ",," + d.routes, "--additional=" + add,
                                         "--agents=7", "--steps=1", "--seed=2147483647", "--controller=rule",
                                         "--background=0", "--fcd-output=" + d.dir + "/f.xml",
                                         "--metrics-output=" + d.dir + "/m.json", "--sumo-log=" + d.dir + "/l.txt",
@@ -159,72 +175,93 @@ TEST(RunConfigTest, EveryOptionWithEqualsValues) {
 TEST(RunConfigTest, VmasDragValues) {
   const NetDir d = netWithDefaultRoutes();
   for (const char* on : {"on", "true", "1"})
-    EXPECT_TRUE(parseCommandLine({"--net", d.net, "--vmas-drag", on}).config.vmas_drag) << on;
+    EXPECT_TRUE(parseRunCommandLine({"--net", d.net, "--vmas-drag", on}).config.vmas_drag) << on;
   for (const char* off : {"off", "false", "0"})
-    EXPECT_FALSE(parseCommandLine({"--net", d.net, "--vmas-drag", off}).config.vmas_drag) << off;
-  EXPECT_EQ(problemsOf({"--net", d.net, "--vmas-drag", "maybe"}), Lines{"--vmas-drag 'maybe': expected on or off"});
+    EXPECT_FALSE(parseRunCommandLine({"--net", d.net, "--vmas-drag", off}).config.vmas_drag) << off;
+  EXPECT_EQ(problemsOf({"--net", d.net, "--vmas-drag", "maybe"}),
+            Lines{"--vmas-drag: expected on or off, got 'maybe'"});
 }
 
 TEST(RunConfigTest, UnknownOptionAndStrayArgument) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(problemsOf({"--net", d.net, "--bogus"}), Lines{"unknown option '--bogus' (see --help)"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--bogus=3"}), Lines{"unknown option '--bogus' (see --help)"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "extra"}),
-            Lines{"unexpected argument 'extra' (options start with --; see --help)"});
+  for (const std::string bad : {"--bogus", "--bogus=3", "extra"}) {
+    const Lines p = problemsOf({"--net", d.net, bad});
+    ASSERT_EQ(p.size(), 1u) << bad;
+    EXPECT_NE(p[0].find("not expected: " + bad), std::string::npos) << p[0];
+    EXPECT_NE(p[0].find("(see --help)"), std::string::npos) << p[0];
+  }
 }
 
-TEST(RunConfigTest, MissingValueAndFlagWithValue) {
+TEST(RunConfigTest, MissingValueAndFlagValues) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(problemsOf({"--net", d.net, "--agents"}), Lines{"option '--agents' needs a value"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--config"}), Lines{"option '--config' needs a value"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--gui=yes"}), Lines{"option '--gui' takes no value"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--quiet=1"}), Lines{"option '--quiet' takes no value"});
+  for (const std::string opt : {"--agents", "--config"}) {
+    const Lines p = problemsOf({"--net", d.net, opt});
+    ASSERT_EQ(p.size(), 1u) << opt;
+    EXPECT_EQ(p[0].rfind(opt + ": ", 0), 0u) << p[0];
+  }
+  // A flag takes true/false (as in a config file) and nothing else.
+  EXPECT_FALSE(parseRunCommandLine({"--net", d.net, "--gui=false"}).config.gui);
+  EXPECT_FALSE(parseRunCommandLine({"--net", d.net, "--quiet=true"}).config.progress);
+  EXPECT_EQ(problemsOf({"--net", d.net, "--gui=maybe"}).size(), 1u);
 }
 
 TEST(RunConfigTest, AgentsAndStepsMustBePositiveIntegers) {
   const NetDir d = netWithDefaultRoutes();
   for (const std::string opt : {"agents", "steps"}) {
-    for (const std::string bad : {"abc", "-1", "0", "3x", "1.5", "", "99999999999"})
+    for (const std::string bad : {"abc", "-1", "0", "3x", "1.5", "", "99999999999", "0x10", " 5"})
       EXPECT_EQ(problemsOf({"--net", d.net, "--" + opt + "=" + bad}),
-                Lines{"--" + opt + " '" + bad + "': expected an integer > 0"})
+                Lines{"--" + opt + ": expected an integer >= 1, got '" + bad + "'"})
           << opt << " " << bad;
   }
-  EXPECT_EQ(parseCommandLine({"--net", d.net, "--agents", "1", "--steps", "2147483647"}).config.steps, 2147483647);
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--agents", "1", "--steps", "2147483647"}).config.steps, 2147483647);
+  // Decimal, whatever CLI11 itself would make of a leading zero (octal).
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--agents", "010"}).config.agents, 10);
 }
 
 TEST(RunConfigTest, BackgroundZeroAllowedNegativeRejected) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(parseCommandLine({"--net", d.net, "--background", "0"}).config.background, 0);
-  EXPECT_EQ(parseCommandLine({"--net", d.net, "--background", "12"}).config.background, 12);
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--background", "0"}).config.background, 0);
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--background", "12"}).config.background, 12);
   EXPECT_EQ(problemsOf({"--net", d.net, "--background", "-1"}),
-            Lines{"--background '-1': expected an integer >= 0"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--seed", "-5"}), Lines{"--seed '-5': expected an integer in [0, 2^64)"});
+            Lines{"--background: expected an integer >= 0, got '-1'"});
+}
+
+TEST(RunConfigTest, SeedTakesEvery64BitValue) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--seed", "18446744073709551615"}).config.seed, 18446744073709551615u);
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--seed", "0"}).config.seed, 0u);
+  for (const std::string bad : {"-5", "18446744073709551616", "x", "1e3"})
+    EXPECT_EQ(problemsOf({"--net", d.net, "--seed", bad}),
+              Lines{"--seed: expected an integer in [0, 2^64), got '" + bad + "'"})
+        << bad;
 }
 
 TEST(RunConfigTest, SumoPortRange) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-port", "0"}), Lines{"--sumo-port '0': expected a port 1..65535"});
   EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-port", "70000"}),
-            Lines{"--sumo-port '70000': expected a port 1..65535"});
+            Lines{"--sumo-port: expected an integer in [0, 65535], got '70000'"});
   EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-port", "65536"}),
-            Lines{"--sumo-port '65536': expected a port 1..65535"});
-  EXPECT_EQ(parseCommandLine({"--net", d.net, "--sumo-port", "1"}).config.sumo_port, 1);
+            Lines{"--sumo-port: expected an integer in [0, 65535], got '65536'"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-port", "-1"}),
+            Lines{"--sumo-port: expected an integer in [0, 65535], got '-1'"});
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--sumo-port", "1"}).config.sumo_port, 1);
+  // 0 is the embedded SUMO, what a resolved config of an embedded run says.
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--sumo-port", "0"}).config.sumo_port, 0);
 }
 
 TEST(RunConfigTest, RemoteSumoNeedsNoNet) {
-  const RunConfig c = parseCommandLine({"--sumo-port", "8813"}).config;
+  const RunConfig c = parseRunCommandLine({"--sumo-port", "8813"}).config;
   EXPECT_EQ(c.sumo_port, 8813);
   EXPECT_EQ(c.net, "");
   EXPECT_TRUE(c.routes.empty());
-  // With --gui the port is sumo-gui's, so the net is required again.
-  EXPECT_EQ(problemsOf({"--sumo-port", "8813", "--gui"}),
-            (Lines{"--net is required (a SUMO .net.xml file)", "--routes is required for this network (SUMO route files)"}));
+  // With --gui the port is sumo-gui's, so a net is needed again: the shipped one by default.
+  EXPECT_EQ(parseRunCommandLine({"--sumo-port", "8813", "--gui"}).config.net, defaultNet());
 }
 
 TEST(RunConfigTest, UnknownController) {
   const NetDir d = netWithDefaultRoutes();
   EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "xp-marl"}),
-            Lines{"--controller 'xp-marl': unknown controller (known: rule, m1, m2, m3, m4, m5)"});
+            Lines{"--controller: unknown controller 'xp-marl' (known: rule, m1, m2, m3, m4, m5)"});
 }
 
 TEST(RunConfigTest, ModelControllersNeedAPolicyAndTheRulesNone) {
@@ -235,7 +272,7 @@ TEST(RunConfigTest, ModelControllersNeedAPolicyAndTheRulesNone) {
   EXPECT_EQ(problemsOf({"--net", d.net, "--models-dir", "/nonexistent"}),
             Lines{"--controller m1: no trained policy '/nonexistent/m1.pt'; give --policy FILE (or --policy random for "
                   "untrained networks)"});
-  EXPECT_EQ(parseCommandLine({"--net", d.net, "--controller", "m2"}).config.policy, defaultModelsDir() + "/m2.pt");
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--controller", "m2"}).config.policy, defaultModelsDir() + "/m2.pt");
   EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "rule", "--policy", "random"}),
             Lines{"--policy: the rule-based controller uses no policy"});
   EXPECT_EQ(problemsOf({"--net", d.net, "--controller", "m2", "--policy", "/nonexistent.pt"}),
@@ -245,10 +282,10 @@ TEST(RunConfigTest, ModelControllersNeedAPolicyAndTheRulesNone) {
 
 TEST(RunConfigTest, TimeToTeleportIsPositiveOrNever) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(problemsOf({"--net", d.net, "--time-to-teleport", "0"}),
-            Lines{"--time-to-teleport '0': expected seconds > 0, or -1 for never"});
-  EXPECT_EQ(problemsOf({"--net", d.net, "--time-to-teleport", "abc"}),
-            Lines{"--time-to-teleport 'abc': expected seconds > 0, or -1 for never"});
+  for (const std::string bad : {"0", "abc", "-2", "nan", "inf"})
+    EXPECT_EQ(problemsOf({"--net", d.net, "--time-to-teleport", bad}),
+              Lines{"--time-to-teleport: expected seconds > 0, or -1 for never, got '" + bad + "'"});
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--time-to-teleport", "-1"}).config.time_to_teleport, -1);
   EXPECT_TRUE(problemsOf({"--net", d.net, "--time-to-teleport", "30"}).empty());
 }
 
@@ -259,7 +296,25 @@ TEST(RunConfigTest, RemoteServerRefusesOutputsItCannotMake) {
 
 TEST(RunConfigTest, EmptyCavTypeRejected) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(problemsOf({"--net", d.net, "--cav-type="}), Lines{"--cav-type must not be empty"});
+  EXPECT_EQ(problemsOf({"--net", d.net, "--cav-type="}), Lines{"--cav-type: must not be empty"});
+}
+
+// A scenario's vehicle type applies unless --cav-type is given, also when the given one is cpm_lab.
+TEST(RunConfigTest, ExplicitCavTypeOverridesTheScenarios) {
+  const std::string dir = testDir();
+  const std::string net = XPMARL_SOURCE_DIR "/sumo_net/";
+  const std::string scenario = writeFile(dir + "/typed.json", R"({"name": "typed", "net": ")" + net +
+                                                                   R"(cpm.net.xml", "routes": [")" + net +
+                                                                   R"(cpm_intersection.rou.xml"], "agents": 2,
+    "episode_steps": 50, "spawn": "first_half", "rules": "training", "vehicle_type": "other"})");
+  RunConfig given = parseRunCommandLine({"--scenario", scenario, "--cav-type", "cpm_lab"}).config;
+  EXPECT_EQ(resolveScenario(given).vehicle_type, "cpm_lab");
+  EXPECT_EQ(given.cav_type, "cpm_lab");
+  RunConfig not_given = parseRunCommandLine({"--scenario", scenario}).config;
+  EXPECT_EQ(resolveScenario(not_given).vehicle_type, "other");
+  EXPECT_EQ(not_given.cav_type, "other");  // the resolved config says what ran
+  RunConfig generic = parseRunCommandLine({}).config;
+  EXPECT_EQ(resolveScenario(generic).vehicle_type, "cpm_lab");
 }
 
 TEST(RunConfigTest, NetFileProblems) {
@@ -300,34 +355,36 @@ TEST(RunConfigTest, OutputPathProblems) {
             Lines{"--sumo-log '" + log + "': directory '" + d.dir + "/nope' does not exist"});
   // An existing file in a writable directory is fine (it will be replaced).
   const std::string existing = writeFile(d.dir + "/old.json", "{}");
-  EXPECT_EQ(parseCommandLine({"--net", d.net, "--metrics-output", existing}).config.metrics_output, existing);
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--metrics-output", existing}).config.metrics_output, existing);
 }
 
 TEST(RunConfigTest, SeveralProblemsReportedTogether) {
   const std::string dir = testDir();
   const std::string missing = dir + "/missing.net.xml";
-  const Lines problems = problemsOf({"--agents", "0", "--bogus", "--steps", "x", "--sumo-port", "0", "--net",
-                                     missing, "--fcd-output", dir + "/a/b.xml"});
-  EXPECT_EQ(problems, (Lines{"unknown option '--bogus' (see --help)",
-                             "--agents '0': expected an integer > 0",
-                             "--steps 'x': expected an integer > 0",
-                             "--sumo-port '0': expected a port 1..65535",
+  // The command line itself stops at its first problem ...
+  EXPECT_EQ(problemsOf({"--agents", "0", "--bogus", "--steps", "x", "--sumo-port", "-3"}),
+            Lines{"--agents: expected an integer >= 1, got '0'"});
+  // ... the files and combinations are all reported.
+  const Lines problems = problemsOf({"--net", missing, "--fcd-output", dir + "/a/b.xml", "--controller", "rule",
+                                     "--policy", "random", "--sumo-log", dir + "/c/d.log"});
+  EXPECT_EQ(problems, (Lines{"--policy: the rule-based controller uses no policy",
                              "--net '" + missing + "': No such file or directory",
                              "--routes is required for this network (SUMO route files)",
-                             "--fcd-output '" + dir + "/a/b.xml': directory '" + dir + "/a' does not exist"}));
-  EXPECT_EQ(problems.size(), 7u);
+                             "--fcd-output '" + dir + "/a/b.xml': directory '" + dir + "/a' does not exist",
+                             "--sumo-log '" + dir + "/c/d.log': directory '" + dir + "/c' does not exist"}));
   // The exception's message holds every problem, one per line.
   try {
-    parseCommandLine({"--agents", "0", "--steps", "x"});
+    parseRunCommandLine({"--net", missing, "--fcd-output", dir + "/a/b.xml"});
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
-    ASSERT_EQ(e.problems.size(), 4u);
+    ASSERT_EQ(e.problems.size(), 3u);
     std::string joined = e.problems[0];
     for (std::size_t i = 1; i < e.problems.size(); ++i) joined += "\n" + e.problems[i];
     EXPECT_EQ(std::string(e.what()), joined);
   }
-  // A ConfigError is an xpmarl::Error.
-  EXPECT_THROW(parseCommandLine({}), Error);
+  // A ConfigError is an xpmarl::Error, from the command line as from the checks.
+  EXPECT_THROW(parseRunCommandLine({"--agents", "0"}), Error);
+  EXPECT_THROW(parseRunCommandLine({"--net", missing}), Error);
 }
 
 TEST(RunConfigTest, ConfigFileSetsValues) {
@@ -347,7 +404,7 @@ TEST(RunConfigTest, ConfigFileSetsValues) {
                    {"cav_type", "t"},
                    {"quiet", true}};
   const std::string file = writeFile(d.dir + "/run.json", j.dump());
-  const RunConfig c = parseCommandLine({"--config", file}).config;
+  const RunConfig c = parseRunCommandLine({"--config", file}).config;
   EXPECT_EQ(c.net, d.net);
   EXPECT_EQ(c.routes, (Lines{d.routes, r2}));
   EXPECT_EQ(c.agents, 7);
@@ -364,7 +421,7 @@ TEST(RunConfigTest, ConfigFileSetsValues) {
   // "vmas_drag" as a string and false flags are accepted too.
   const std::string file2 =
       writeFile(d.dir + "/run2.json", R"({"net": ")" + d.net + R"(", "vmas_drag": "off", "gui": false, "quiet": false})");
-  const RunConfig c2 = parseCommandLine({"--config=" + file2}).config;
+  const RunConfig c2 = parseRunCommandLine({"--config=" + file2}).config;
   EXPECT_FALSE(c2.vmas_drag);
   EXPECT_FALSE(c2.gui);
   EXPECT_TRUE(c2.progress);
@@ -375,11 +432,11 @@ TEST(RunConfigTest, CommandLineOverridesConfigFile) {
   const std::string file =
       writeFile(d.dir + "/run.json", R"({"net": ")" + d.net + R"(", "agents": 7, "steps": 30, "seed": 5})");
   // The command line wins whether it comes before or after --config.
-  const RunConfig a = parseCommandLine({"--config", file, "--agents", "9"}).config;
+  const RunConfig a = parseRunCommandLine({"--config", file, "--agents", "9"}).config;
   EXPECT_EQ(a.agents, 9);
   EXPECT_EQ(a.steps, 30);
   EXPECT_EQ(a.seed, 5u);
-  const RunConfig b = parseCommandLine({"--steps=2", "--config", file}).config;
+  const RunConfig b = parseRunCommandLine({"--steps=2", "--config", file}).config;
   EXPECT_EQ(b.agents, 7);
   EXPECT_EQ(b.steps, 2);
 }
@@ -403,38 +460,41 @@ TEST(RunConfigTest, ConfigFileProblems) {
   const std::string types =
       writeFile(d.dir + "/types.json", R"({"agents": 1.5, "gui": "yes", "routes": [1], "steps": {"n": 1}})");
   EXPECT_EQ(problemsOf({"--net", d.net, "--config", types}),
-            (Lines{"--config '" + types + "': --agents '1.5': expected an integer > 0",
+            (Lines{"--config '" + types + "': --agents: expected an integer >= 1, got '1.5'",
                    "--config '" + types + "': setting 'gui' has the wrong type",
                    "--config '" + types + "': setting 'routes' has the wrong type",
                    "--config '" + types + "': setting 'steps' has the wrong type"}));
 
   const std::string values = writeFile(d.dir + "/values.json", R"({"agents": "many", "background": -2})");
   EXPECT_EQ(problemsOf({"--net", d.net, "--config", values}),
-            (Lines{"--config '" + values + "': --agents 'many': expected an integer > 0",
-                   "--config '" + values + "': --background '-2': expected an integer >= 0"}));
+            (Lines{"--config '" + values + "': --agents: expected an integer >= 1, got 'many'",
+                   "--config '" + values + "': --background: expected an integer >= 0, got '-2'"}));
 
   const std::string missing = d.dir + "/missing.json";
   EXPECT_EQ(problemsOf({"--net", d.net, "--config", missing}),
-            Lines{"--config '" + missing + "': No such file or directory"});
+            Lines{"--config: '" + missing + "': No such file or directory"});
 }
 
 TEST(RunConfigTest, HelpSkipsValidation) {
   for (const char* h : {"--help", "-h"}) {
-    const ParsedCommandLine p = parseCommandLine({"--agents", "abc", h, "--bogus"});
+    const RunCommandLine p = parseRunCommandLine({"--agents", "abc", h, "--bogus"});
     EXPECT_TRUE(p.help) << h;
   }
-  const std::string text = usage();
+  const std::string text = parseRunCommandLine({"--help"}).help_text;
   for (const char* opt : {"--net FILE", "--routes FILES", "--additional FILES", "--agents N", "--steps N", "--seed N",
-                          "--controller NAME", "--policy FILE|random", "--models-dir DIR", "--background N", "--fcd-output FILE", "--metrics-output FILE",
-                          "--sumo-log FILE", "--gui", "--sumo-port PORT", "--sumo-host HOST", "--vmas-drag on|off",
-                          "--cav-type TYPE", "--quiet", "--config FILE", "--help"})
+                          "--controller NAME", "--policy FILE|random", "--models-dir DIR", "--sequential",
+                          "--sample-actions", "--stale-respawn-observation", "--noise-reference-layout",
+                          "--obs-output FILE", "--events-output FILE", "--background N", "--fcd-output FILE",
+                          "--metrics-output FILE", "--sumo-log FILE", "--gui", "--sumo-port PORT", "--sumo-host HOST",
+                          "--vmas-drag on|off", "--cav-type TYPE", "--time-to-teleport S", "--quiet", "--config FILE",
+                          "--help"})
     EXPECT_NE(text.find(opt), std::string::npos) << opt;
-  EXPECT_EQ(text.rfind("usage: xpmarl-sumo --net FILE [options]\n", 0), 0u);
+  EXPECT_NE(text.find("Usage: xpmarl-sumo [OPTIONS]"), std::string::npos) << text;
 }
 
 TEST(RunConfigTest, ToJsonHoldsTheMainFields) {
   const NetDir d = netWithDefaultRoutes();
-  const RunConfig c = parseCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
+  const RunConfig c = parseRunCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
                                         "--background", "3", "--fcd-output", d.dir + "/f.xml", "--gui", "--sumo-port", "4321",
                                         "--vmas-drag", "off"})
                           .config;
@@ -455,17 +515,17 @@ TEST(RunConfigTest, ToJsonHoldsTheMainFields) {
   EXPECT_EQ(j.at("sumo_port"), 4321);
   EXPECT_EQ(j.at("sumo_host"), "127.0.0.1");
   EXPECT_EQ(j.at("vmas_drag"), false);
-  EXPECT_EQ(j.at("cav_type"), "cpm_lab");
+  EXPECT_EQ(j.at("cav_type"), "");
 }
 
 TEST(RunConfigTest, ToJsonReadsBackAsConfigFile) {
   const NetDir d = netWithDefaultRoutes();
-  const RunConfig c = parseCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
+  const RunConfig c = parseRunCommandLine({"--net", d.net, "--agents", "4", "--steps", "99", "--seed", "17",
                                         "--background", "3", "--fcd-output", d.dir + "/f.xml", "--gui", "--sumo-port", "4321",
                                         "--sumo-host", "h", "--vmas-drag", "off", "--gui", "--cav-type", "k"})
                           .config;
   const std::string file = writeFile(d.dir + "/resolved.json", toJson(c).dump(2));
-  const RunConfig back = parseCommandLine({"--config", file}).config;
+  const RunConfig back = parseRunCommandLine({"--config", file}).config;
   EXPECT_EQ(toJson(back), toJson(c));
   EXPECT_EQ(back.net, c.net);
   EXPECT_EQ(back.routes, c.routes);

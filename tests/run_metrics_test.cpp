@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {
@@ -120,6 +120,16 @@ TEST(RunMetricsTest, CenterlineDeviationUsesTheVehicleWidth) {
   EXPECT_NEAR(s.centerline_deviation, 25.0, 1e-12);
   EXPECT_DOUBLE_EQ(s.centerline_deviation, 100.0 * s.mean_centerline_distance / 0.08);
   EXPECT_EQ(s.relative_average_speed, 0.0);
+}
+
+// The reference evaluation's number: d / 0.45 m (its observation value) divided by the width again.
+TEST(RunMetricsTest, ReferenceCenterlineDeviationDividesByTheObservationScaleToo) {
+  RunMetrics m;
+  m.record(report(2, false, false), {0.0, 0.0}, {0.018, 0.018});
+  const RunMetricsSummary s = m.summary();
+  EXPECT_NEAR(s.centerline_deviation, 22.5, 1e-12);
+  EXPECT_NEAR(s.centerline_deviation_reference, 50.0, 1e-12);  // 0.018 / 0.45 / 0.08
+  EXPECT_DOUBLE_EQ(s.centerline_deviation_reference, s.centerline_deviation / 0.45);
 }
 
 TEST(RunMetricsTest, CustomDivisors) {

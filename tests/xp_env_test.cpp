@@ -7,8 +7,8 @@
 #include <fstream>
 #include <random>
 
+#include "core/error.h"
 #include "env/xp_env.h"
-#include "io/run_config.h"
 
 namespace xpmarl {
 namespace {

@@ -84,17 +84,17 @@ TEST(XpmarlSumoCliTest, HelpListsTheOptions) {
   const ProgramRun r = run(testDir(), {"--help"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(r.out.rfind("usage: xpmarl-sumo", 0), 0u);
-  for (const char* opt : {"--net", "--agents", "--fcd-output", "--metrics-output", "--gui", "--sumo-port", "--config"})
+  EXPECT_NE(r.out.find("Usage: xpmarl-sumo [OPTIONS]"), std::string::npos) << r.out;
+  for (const char* opt : {"--net", "--agents", "--fcd-output", "--metrics-output", "--events-output",
+                          "--time-to-teleport", "--gui", "--sumo-port", "--config"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
-TEST(XpmarlSumoCliTest, NoArgumentsNeedsANet) {
-  const ProgramRun r = run(testDir(), {});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err_lines, (std::vector<std::string>{kPrefix + "--net is required (a SUMO .net.xml file)",
-                                                   kPrefix + "--routes is required for this network (SUMO route files)"}));
+TEST(XpmarlSumoCliTest, HelpWinsOverBadOptions) {
+  const ProgramRun r = run(testDir(), {"--agents", "abc", "--bogus", "--help", "--net"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("Usage: xpmarl-sumo"), std::string::npos);
 }
 
 TEST(XpmarlSumoCliTest, UnknownOptionPrintsExactlyTheProblem) {
@@ -103,24 +103,32 @@ TEST(XpmarlSumoCliTest, UnknownOptionPrintsExactlyTheProblem) {
   const std::string routes = writeFile(dir + "/a.rou.xml", "<routes/>\n");
   const ProgramRun r = run(dir, {"--net", net, "--routes", routes, "--bogus", "--frobnicate=2"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, kPrefix + "unknown option '--bogus' (see --help)\n" + kPrefix +
-                       "unknown option '--frobnicate' (see --help)\n");
+  ASSERT_EQ(r.err_lines.size(), 1u) << r.err;
+  EXPECT_EQ(r.err_lines[0].rfind(kPrefix + "The following arguments were not expected: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err_lines[0].find("--bogus"), std::string::npos) << r.err;
+  EXPECT_NE(r.err_lines[0].find("--frobnicate=2"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
 }
 
-TEST(XpmarlSumoCliTest, SeveralBadValuesAllReported) {
+TEST(XpmarlSumoCliTest, ABadValueIsOneLineAndTheFileChecksAllReported) {
   const std::string dir = testDir();
   const std::string routes = writeFile(dir + "/a.rou.xml", "<routes/>\n");
+  // A value the option refuses stops the command line at once, as one line.
   const ProgramRun r = run(dir, {"--agents", "abc", "--steps", "-1", "--net", "/nonexistent", "--routes", routes});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err_lines, (std::vector<std::string>{kPrefix + "--agents 'abc': expected an integer > 0",
-                                                   kPrefix + "--steps '-1': expected an integer > 0",
-                                                   kPrefix + "--net '/nonexistent': No such file or directory"}));
-  // Without --routes the missing route file is a fourth problem.
-  const ProgramRun r4 = run(dir, {"--agents", "abc", "--steps", "-1", "--net", "/nonexistent"});
-  EXPECT_EQ(r4.exit_code, 2);
-  ASSERT_EQ(r4.err_lines.size(), 4u) << r4.err;
-  EXPECT_EQ(r4.err_lines[3], kPrefix + "--routes is required for this network (SUMO route files)");
+  EXPECT_EQ(r.err_lines, std::vector<std::string>{kPrefix + "--agents: expected an integer >= 1, got 'abc'"});
+  const ProgramRun range = run(dir, {"--sumo-port", "70000"});
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_EQ(range.err_lines,
+            std::vector<std::string>{kPrefix + "--sumo-port: expected an integer in [0, 65535], got '70000'"});
+  // The files and combinations are checked together: every problem, one line each.
+  const ProgramRun r3 = run(dir, {"--net", "/nonexistent", "--metrics-output", dir + "/no/m.json"});
+  EXPECT_EQ(r3.exit_code, 2);
+  EXPECT_EQ(r3.err_lines,
+            (std::vector<std::string>{kPrefix + "--net '/nonexistent': No such file or directory",
+                                      kPrefix + "--routes is required for this network (SUMO route files)",
+                                      kPrefix + "--metrics-output '" + dir + "/no/m.json': directory '" + dir +
+                                          "/no' does not exist"}));
 }
 
 TEST(XpmarlSumoCliTest, EmptyNetFileNamed) {
@@ -163,6 +171,17 @@ TEST(XpmarlSumoCliTest, BadConfigFileReported) {
   const ProgramRun r = run(dir, {"--config", config, "--sumo-port", "8813"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err_lines, std::vector<std::string>{kPrefix + "--config '" + config + "': expected a JSON object of settings"});
+}
+
+TEST(XpmarlSumoCliTest, ConfigFileProblemsAllReported) {
+  const std::string dir = testDir();
+  const std::string config = writeFile(dir + "/run.json", R"({"agents": 0, "seed": -1, "colour": "red"})");
+  const ProgramRun r = run(dir, {"--config", config});
+  EXPECT_EQ(r.exit_code, 2);
+  const std::string where = kPrefix + "--config '" + config + "': ";
+  EXPECT_EQ(r.err_lines, (std::vector<std::string>{where + "--agents: expected an integer >= 1, got '0'",
+                                                   where + "unknown setting 'colour'",
+                                                   where + "--seed: expected an integer in [0, 2^64), got '-1'"}));
 }
 
 }  // namespace

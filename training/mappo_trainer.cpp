@@ -7,8 +7,8 @@
 #include <ATen/ATen.h>
 #include <torch/types.h>
 
+#include "core/error.h"
 #include "core/seed.h"
-#include "geometry/error.h"
 #include "rl/checkpoint.h"
 #include "rl/gae.h"
 #include "rl/networks.h"

@@ -19,9 +19,9 @@
 #include <boost/asio.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "env/xp_env.h"
 #include "fragment_collector.h"
-#include "geometry/error.h"
 #include "rl/torch_policy.h"
 #include "rollout_protocol.h"
 
@@ -79,9 +79,9 @@ struct RolloutServer::Impl {
   int restarts = 0, port = 0;
   int restarts_without_progress = 0;  // worker deaths since the last fragment arrived
   // The iteration being collected.
-  bool active = false, signalled = false;
+  bool active = false;
   std::uint64_t version = 0;
-  int iteration = 0, received = 0, received_total = 0;
+  int iteration = 0, received = 0;
   std::string weights_frame;
   std::deque<int> pending;
   std::vector<std::optional<Fragment>> results;
@@ -147,9 +147,7 @@ struct RolloutServer::Impl {
         results[c->task] = std::move(f);
         c->task = -1;
         ++received;
-        ++received_total;
         restarts_without_progress = 0;
-        signalHook();
         dispatch(c);
       } else {
         throw ProtocolError("unexpected message type " + std::to_string(static_cast<int>(type)) + " from a worker");
@@ -257,20 +255,6 @@ struct RolloutServer::Impl {
       reap();
       tick();
     });
-  }
-
-  void signalHook() {
-    if (def.signal_worker_after < 0 || signalled || received_total < def.signal_worker_after || children.empty())
-      return;
-    // A started worker that is connected (so it holds or will get tasks), not one still starting up.
-    pid_t victim = 0;
-    for (const ConnPtr& c : conns)
-      if (c->open && c->hello && children.count(static_cast<pid_t>(c->pid))) victim = static_cast<pid_t>(c->pid);
-    if (victim == 0) return;
-    signalled = true;
-    say("test hook: sending signal " + std::to_string(def.test_signal) + " to worker pid " + std::to_string(victim) +
-        " after " + std::to_string(received_total) + " fragments");
-    ::kill(victim, def.test_signal);
   }
 };
 

@@ -30,8 +30,6 @@ struct RolloutServerDef {
   std::string program;                  // the xpmarl-train executable to start workers from
   std::string scratch_dir;              // where the weights file is written for sending
   double task_timeout_seconds = 300;    // > 0; one fragment takes well under a second on this machine
-  int signal_worker_after = -1;         // test hook: signal one started worker after this many fragments
-  int test_signal = 9;                  // test hook: the signal (SIGKILL; SIGSTOP makes a hung worker)
 };
 
 class RolloutServer {

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {
@@ -124,11 +124,7 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
   if (c.ppo.minibatch > c.frames_per_iteration || c.frames_per_iteration % c.ppo.minibatch != 0)
     bad.push_back(key(where, "ppo") + ": 'minibatch' (" + std::to_string(c.ppo.minibatch) +
                   ") must divide 'frames_per_iteration' (" + std::to_string(c.frames_per_iteration) + ")");
-  if (!bad.empty()) {
-    std::string msg = std::to_string(bad.size()) + " problem(s) in the training config:";
-    for (const auto& b : bad) msg += "\n  " + b;
-    throw Error(msg);
-  }
+  if (!bad.empty()) throw ConfigError(bad);  // one line each
   return c;
 }
 

@@ -48,7 +48,7 @@ struct TrainConfig {
 };
 
 // Reads and validates a config file; every problem (unknown key, wrong type, bad value) is collected and
-// thrown as one Error naming the file and the key.
+// thrown as one ConfigError, a line per problem naming the file and the key.
 TrainConfig loadTrainConfig(const std::string& path);
 TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where);
 nlohmann::json toJson(const TrainConfig& c);

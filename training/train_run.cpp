@@ -14,10 +14,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "env/xp_env.h"
 #include "fragment_collector.h"
-#include "geometry/error.h"
 #include "io/atomic_file.h"
+#include "io/progress.h"
 #include "mappo_trainer.h"
 #include "rl/torch_policy.h"
 #include "rollout_server.h"
@@ -91,15 +92,6 @@ std::string utcNow() {
   return buf;
 }
 
-std::string duration(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const long v = std::lround(s);
-  std::ostringstream o;
-  if (v >= 3600) o << v / 3600 << "h";
-  o << std::setw(v >= 3600 ? 2 : 1) << std::setfill('0') << (v % 3600) / 60 << "m" << std::setw(2) << v % 60 << "s";
-  return o.str();
-}
-
 class Run {
  public:
   Run(const TrainConfig& config, const TrainOptions& options)
@@ -112,8 +104,6 @@ class Run {
       d.program = options.program;
       d.scratch_dir = options.out_dir;
       d.task_timeout_seconds = options.task_timeout;
-      d.signal_worker_after = options.test_signal_worker_after;
-      d.test_signal = options.test_signal;
       server_ = std::make_unique<RolloutServer>(config, d, options.progress);
     }
   }
@@ -174,8 +164,15 @@ class Run {
     const int fragments = cfg_.fragmentsPerIteration();
     std::ofstream csv(path("train.csv"), std::ios::app);
     csv << std::setprecision(9);
-    const auto start = std::chrono::steady_clock::now();
-    int done_here = 0;
+    ProgressDef progress_def;
+    progress_def.what = "iter";
+    progress_def.total = total;
+    progress_def.first = trainer_.iteration();
+    progress_def.eta_to = opt_.stop_after >= 0 ? std::min(total, opt_.stop_after) : total;
+    progress_def.rate_unit = "frames";
+    progress_def.rate_per_item = cfg_.frames_per_iteration;
+    progress_def.redraw = false;  // a log: a line per iteration
+    ProgressLine progress(opt_.progress, progress_def);
     while (trainer_.iteration() < total) {
       const int k = static_cast<int>(trainer_.iteration());
       if (opt_.stop_after >= 0 && k >= opt_.stop_after) break;
@@ -206,7 +203,6 @@ class Run {
       const UpdateStats u = trainer_.update(batch);
       trainer_.endIteration();
       const double iter_s = seconds(t0);
-      ++done_here;
       const double fps = cfg_.frames_per_iteration / iter_s;
       csv << k << "," << static_cast<std::int64_t>(k + 1) * cfg_.frames_per_iteration << "," << st.episodes << ","
           << st.mean_reward << "," << st.collision_rate << "," << st.mean_length << "," << st.mean_reward_inside << ","
@@ -217,18 +213,12 @@ class Run {
           << iter_s << "," << fps << "\n";
       csv.flush();
       if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
-      if (opt_.progress) {
-        const double per_iter = seconds(start) / done_here;
-        int remaining = total - (k + 1);
-        if (opt_.stop_after >= 0) remaining = std::min(remaining, std::max(0, opt_.stop_after - (k + 1)));
-        std::ostringstream line;
-        line << std::fixed << "iter " << k + 1 << "/" << total << " | " << std::setprecision(0) << fps
-             << " frames/s (rollout " << cfg_.frames_per_iteration / rollout_s << "/s, update " << std::setprecision(1)
-             << u.seconds << " s) | ETA " << duration(per_iter * remaining) << " | reward " << std::setprecision(3)
+      std::ostringstream detail;
+      detail << std::fixed << "| rollout " << std::setprecision(0) << cfg_.frames_per_iteration / rollout_s
+             << " frames/s, update " << std::setprecision(1) << u.seconds << " s | reward " << std::setprecision(3)
              << st.mean_reward << " (best " << best_.reward << " @" << best_.iteration << ") | collisions "
              << std::setprecision(1) << 100.0 * st.collision_rate << " % of " << st.episodes << " episodes";
-        *opt_.progress << line.str() << std::endl;
-      }
+      progress.update(k + 1, detail.str());
       const int done = k + 1;
       if (done % cfg_.checkpoint_every == 0 || new_best || done == total || done == opt_.stop_after)
         checkpoint();

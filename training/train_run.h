@@ -26,7 +26,7 @@ struct TrainOptions {
   int stop_after = -1;       // stop (with a checkpoint) once this many iterations are done; -1: run to the end
   int threads = 0;           // >0 overrides config.torch_threads
   std::string command_line;  // recorded in run.json
-  std::ostream* progress = nullptr;
+  std::ostream* progress = nullptr;  // a log: one progress line per iteration (io/progress.h), rollout messages
   // Rollouts: workers > 0 starts that many worker processes (fork/exec of `program worker --learner ...`);
   // workers == 0 with an empty listen collects in this process; a listen address alone waits for remote
   // workers. The batch is the same either way (train_config.h).
@@ -34,8 +34,6 @@ struct TrainOptions {
   std::string listen;                 // ADDR:PORT (default 127.0.0.1:0 when workers > 0)
   std::string program;                // this executable
   double task_timeout = 300;          // seconds a worker may hold one task (--task-timeout)
-  int test_signal_worker_after = -1;  // test hooks: XPMARL_TEST_KILL_WORKER_AFTER (SIGKILL) and
-  int test_signal = 9;                // XPMARL_TEST_STOP_WORKER_AFTER (SIGSTOP: a hung worker)
 };
 
 // Starts a new run in options.out_dir (created; must not hold a run already). Returns the iterations done.

@@ -1,6 +1,6 @@
 #include "env/path_tracker.h"
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "geometry/intersection.h"
 
 #include <algorithm>

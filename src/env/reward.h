@@ -38,12 +38,14 @@ struct RewardInput {
   Vec2 velocity_world{0.0, 0.0};       // v: after the step
   std::array<Vec2, 3> short_term_prev_world{Vec2(0, 0), Vec2(0, 0), Vec2(0, 0)};  // S_k from before the step
   double boundary_distance_min = 0.0;  // BoundaryDistances::min after the step
-  std::vector<double> distances_to_other_agents;  // centre-to-centre, m; the agents only, never the ego itself
+  // Centre-to-centre, m, to every other vehicle of the world snapshot: the other agents and the SUMO-driven
+  // background vehicles (DESIGN: every vehicle SUMO drives is observed, checked, counted); never the ego.
+  std::vector<double> distances_to_other_agents;
   double center_distance = 0.0;        // d_ref after the step
   // One-step lag: the two previously logged steering actions (rad), not the one just applied.
   double steering_latest = 0.0;
   double steering_second_latest = 0.0;
-  bool collision_agent = false;  // in any agent-agent collision this step
+  bool collision_agent = false;  // in any collision with another agent or a background vehicle this step
   bool collision_lane = false;   // box crosses its shared left or right bound
   bool reached_exit = false;     // exit-segment contact (only weighted by reach_goal, 0 by default)
 };

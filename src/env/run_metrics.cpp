@@ -1,6 +1,6 @@
 #include "env/run_metrics.h"
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 
@@ -32,6 +32,8 @@ RunMetricsSummary RunMetrics::summary() const {
     s.mean_centerline_distance = distance_sum_ / static_cast<double>(samples_);
     s.relative_average_speed = 100.0 * s.mean_speed / def_.reference_speed;
     s.centerline_deviation = 100.0 * s.mean_centerline_distance / def_.vehicle_width;
+    s.centerline_deviation_reference =
+        100.0 * s.mean_centerline_distance / (def_.reference_distance_scale * def_.vehicle_width);
   }
   return s;
 }

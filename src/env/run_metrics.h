@@ -3,7 +3,10 @@
 // collision rates in % of recorded steps in which at least one agent had that kind of collision (total =
 // agent-agent + agent-lane, so a step with both counts twice); agent-vehicle (SUMO-driven) separately;
 // relative average speed = mean over steps and agents of |v| / reference_speed (0.82 m/s), in %;
-// centre-line deviation = mean distance of the CG to its path's centre line / vehicle width (0.08 m), in %.
+// centre-line deviation = mean distance d of the CG to its path's centre line / vehicle width (0.08 m), in %.
+// The reference evaluation (SigmaRL) reports another number under the same name: it divides its observation
+// value of d, already normalised by 0.45 m, by the width again, i.e. d / (0.45 * 0.08) in its units, 1/0.45 =
+// 2.2x ours. It is kept apart as centerline_deviation_reference, for comparisons with the reference's tables.
 #include <cstdint>
 
 #include "sim/collision_checker.h"
@@ -13,6 +16,7 @@ namespace xpmarl {
 struct RunMetricsDef {
   double reference_speed = 0.82;  // SigmaRL's max_speed_achievable
   double vehicle_width = 0.08;
+  double reference_distance_scale = 0.45;  // SigmaRL's normaliser of d in its observation
 };
 
 struct RunMetricsSummary {
@@ -22,7 +26,8 @@ struct RunMetricsSummary {
   double collision_rate_agent_vehicle = 0;  // %
   double collision_rate_total = 0;          // %, agent-agent + agent-lane
   double relative_average_speed = 0;        // %
-  double centerline_deviation = 0;          // %
+  double centerline_deviation = 0;          // %, mean d / vehicle_width
+  double centerline_deviation_reference = 0;  // %, mean d / (reference_distance_scale * vehicle_width)
   double mean_speed = 0;                    // m/s
   double mean_centerline_distance = 0;      // m
 };

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "io/paths.h"
-#include "io/run_config.h"
 
 namespace xpmarl {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

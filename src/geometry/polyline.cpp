@@ -1,6 +1,6 @@
 #include "geometry/polyline.h"
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 #include <algorithm>
 #include <cmath>

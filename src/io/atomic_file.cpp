@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 

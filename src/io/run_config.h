@@ -1,32 +1,28 @@
 #pragma once
-// The settings of one `xpmarl-sumo` run, from the command line and/or a JSON file (--config; the command
-// line overrides the file). Every problem is collected and reported at once, before SUMO starts.
-// JSON keys are the long option names with '_' for '-', e.g. {"net": "...", "agents": 15, "fcd_output": "..."}.
+// The settings of one `xpmarl-sumo` run (its command line is controllers/run_command_line.h), and the checks
+// that need several settings or the file system. Every problem is collected and reported at once, before
+// SUMO starts.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "geometry/error.h"
-
 namespace xpmarl {
-
-struct ConfigError : Error {
-  explicit ConfigError(std::vector<std::string> problems);
-  std::vector<std::string> problems;  // one line each
-};
 
 // Where the trained policies of the project live (its models/ directory, fixed at build time).
 std::string defaultModelsDir();
+// The network a run without --net and --scenario drives on: the project's sumo_net/cpm.net.xml (fixed at
+// build time, as the models directory).
+std::string defaultNet();
 
 struct RunConfig {
-  std::string net;                      // required
+  std::string net;                      // empty: defaultNet() (generic runs) or the scenario's
   std::vector<std::string> routes;      // default: cpm_loops.rou.xml beside the net
   std::vector<std::string> additional;  // default: cpm_vtypes.add.xml beside the net, if present
   std::string scenario;                 // a scenario name (sumo_net/scenarios) or JSON file; empty: generic
-  int agents = 15;                      // with a scenario: 0 until resolved = the scenario's
-  int steps = 1200;                     // with a scenario: 0 until resolved = the scenario's episode length
+  int agents = 15;                      // with a scenario: 0 = the scenario's
+  int steps = 1200;                     // with a scenario: 0 = the scenario's episode length - 1
   std::uint64_t seed = 0;
   std::string controller = "m1";         // rule (the rule-based baseline), m1, m2, m3, m4, m5
   std::string policy;                    // m1..m5: a policy file, or "random" (untrained networks);
@@ -46,21 +42,22 @@ struct RunConfig {
   int sumo_port = 0;                    // > 0 without --gui: connect to a running SUMO server
   std::string sumo_host = "127.0.0.1";
   bool vmas_drag = true;
-  std::string cav_type = "cpm_lab";
+  std::string cav_type;                  // SUMO vType of CAVs and background; empty: the scenario's (cpm_lab)
   double time_to_teleport = -1;          // SUMO's --time-to-teleport for jams of background traffic
   bool progress = true;
 };
 
-struct ParsedCommandLine {
-  RunConfig config;
-  bool help = false;
-};
+// The names --controller accepts: rule, m1 .. m5.
+const std::vector<std::string>& knownControllers();
+// "" for a known controller name, else "unknown controller 'NAME' (known: rule, m1, ..., m5)".
+std::string controllerNameProblem(const std::string& name);
 
-// Throws ConfigError listing every problem (unknown options, bad values, unreadable files, ...).
-ParsedCommandLine parseCommandLine(const std::vector<std::string>& args);
-std::string usage();
-// Appends a problem line unless `path` is an existing, readable, non-empty regular file.
-void checkReadableFile(const std::string& what, const std::string& path, std::vector<std::string>& problems);
+// Fills what follows from other settings (the default net of a generic run, the route and vType files
+// beside the net, the shipped policy of a model) and checks the files and combinations. Throws ConfigError
+// listing every problem.
+void validateRunConfig(RunConfig& config);
+
+// Every setting, keyed like the command line's long options with '_' for '-': what --config reads back.
 nlohmann::json toJson(const RunConfig& config);
 
 }  // namespace xpmarl

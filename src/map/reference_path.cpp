@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

@@ -11,7 +11,7 @@
 #include <torch/optim/adam.h>
 #include <torch/serialize.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "io/atomic_file.h"
 #include "rl/ppo_loss.h"
 

@@ -4,7 +4,7 @@
 
 #include <ATen/ATen.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

@@ -9,7 +9,7 @@
 #include <torch/nn/modules/linear.h>
 #include <torch/utils.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 
@@ -61,7 +61,7 @@ void checkInput(const char* what, const at::Tensor& obs, int min_dims, int last,
 }  // namespace
 
 ActorNetImpl::ActorNetImpl(int obs_dim, int action_dim, const NetworkConfig& config)
-    : obs_dim_(obs_dim), action_dim_(action_dim), config_(config) {
+    : obs_dim_(obs_dim), config_(config) {
   checkDims("actor", {{"obs_dim", obs_dim}, {"action_dim", action_dim}});
   layers_ = register_module("layers", makeMlp(obs_dim, 2 * action_dim, config));
 }

@@ -51,11 +51,10 @@ class ActorNetImpl : public torch::nn::Module {
   NormalParams forward(const at::Tensor& obs);
 
   int obsDim() const { return obs_dim_; }
-  int actionDim() const { return action_dim_; }
   const NetworkConfig& config() const { return config_; }
 
  private:
-  int obs_dim_, action_dim_;
+  int obs_dim_;
   NetworkConfig config_;
   torch::nn::Sequential layers_{nullptr};
 };
@@ -68,7 +67,6 @@ class CentralCriticImpl : public torch::nn::Module {
   CentralCriticImpl(int n_agents, int obs_dim, const NetworkConfig& config);
   at::Tensor forward(const at::Tensor& obs);
 
-  int nAgents() const { return n_agents_; }
   int obsDim() const { return obs_dim_; }
 
  private:

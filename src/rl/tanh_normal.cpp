@@ -5,7 +5,7 @@
 #include <ATen/ATen.h>
 #include <ATen/CPUGeneratorImpl.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 

@@ -7,7 +7,7 @@
 
 #include <torch/serialize.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "io/atomic_file.h"
 #include "rl/policy_weights.h"
 #include "rl/tanh_normal.h"

@@ -1,6 +1,6 @@
 #include "sim/cav_dynamics.h"
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 #include <algorithm>
 #include <cmath>

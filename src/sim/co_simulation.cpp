@@ -101,7 +101,6 @@ StepOutcome CoSimulation::step(const std::vector<CavCommand>& commands) {
   }
   for (Agent& a : agents_) place(a);
   sumo_->step();
-  ++steps_;
 
   StepOutcome out;
   out.sumo_collisions = sumo_->collisions();

@@ -71,7 +71,6 @@ class CoSimulation {
 
   // commands: one per agent. Throws Error for a wrong count or a non-finite command (naming the agent).
   StepOutcome step(const std::vector<CavCommand>& commands);
-  int stepCount() const { return steps_; }
 
  private:
   struct Agent {
@@ -99,7 +98,6 @@ class CoSimulation {
   std::vector<std::string> background_ids_;
   int background_serial_ = 0;
   std::mt19937_64 rng_;
-  int steps_ = 0;
 };
 
 }  // namespace xpmarl

@@ -1,6 +1,6 @@
 #include "sim/collision_checker.h"
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "geometry/intersection.h"
 
 #include <algorithm>

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "geometry/vec2.h"
 #include "map/lane_data.h"
 
@@ -70,7 +70,6 @@ class SumoBridge {
   virtual std::string edgeParameter(const std::string& edge_id, const std::string& key) = 0;
   virtual std::vector<std::string> routeIds() = 0;
   virtual std::vector<std::string> routeEdges(const std::string& route_id) = 0;
-  virtual std::string routeParameter(const std::string& route_id, const std::string& key) = 0;
   virtual std::vector<std::string> vehicleTypeIds() = 0;
 
   // Vehicles.
@@ -90,7 +89,6 @@ class SumoBridge {
                             const Vec2& front_world, double yaw, double speed) = 0;
   virtual std::vector<SumoCollision> collisions() = 0;      // of the last step
   virtual std::vector<std::string> arrivedIds() = 0;        // in the last step
-  virtual int pendingVehicleCount() = 0;                    // loaded, not yet inserted
 
   virtual void close() = 0;
 };

@@ -51,9 +51,6 @@ class XPMARL_BRIDGE_CLASS final : public SumoBridge {
   std::vector<std::string> routeEdges(const std::string& route_id) override {
     return guard("Route.getEdges", route_id, [&] { return sumo_api::Route::getEdges(route_id); });
   }
-  std::string routeParameter(const std::string& route_id, const std::string& key) override {
-    return guard("Route.getParameter", route_id, [&] { return sumo_api::Route::getParameter(route_id, key); });
-  }
   std::vector<std::string> vehicleTypeIds() override {
     return guard("VehicleType.getIDList", "", [&] { return sumo_api::VehicleType::getIDList(); });
   }
@@ -114,11 +111,6 @@ class XPMARL_BRIDGE_CLASS final : public SumoBridge {
   }
   std::vector<std::string> arrivedIds() override {
     return guard("Simulation.getArrivedIDList", "", [&] { return sumo_api::Simulation::getArrivedIDList(); });
-  }
-  int pendingVehicleCount() override {
-    return guard("Simulation.getMinExpectedNumber", "", [&] {
-      return static_cast<int>(sumo_api::Simulation::getPendingVehicles().size());
-    });
   }
 
   void close() override {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "xp/priority_ranker.h"
 #include "xp/propagation_inputs.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <string>
 
+#include "core/error.h"
 #include "core/seed.h"
 #include "env/observation.h"
-#include "geometry/error.h"
 #include "xp/action_propagator.h"
 #include "xp/neighbour_graph.h"
 #include "xp/opponent_modeling.h"

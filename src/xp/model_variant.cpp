@@ -1,7 +1,7 @@
 #include "xp/model_variant.h"
 
+#include "core/error.h"
 #include "env/observation.h"
-#include "geometry/error.h"
 
 namespace xpmarl {
 

@@ -3,7 +3,7 @@
 #include <numeric>
 #include <string>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <torch/optim/adam.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "rl/networks.h"
 #include "rl/ppo_loss.h"
 #include "rl/tanh_normal.h"

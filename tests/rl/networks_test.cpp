@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <torch/nn/modules/linear.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "rl/networks.h"
 #include "rl/tanh_normal.h"
 

@@ -1,11 +1,13 @@
 // xpmarl-train with rollout worker processes: a worker killed mid-iteration is replaced, its fragment is
-// collected again, and the run ends with the same weights as in-process collection; malformed, oversized and
-// unexpected frames close only the offending connection. Runs the built binary.
+// collected again, and the run ends with the same weights as in-process collection; a stopped (hung) worker
+// times out the same way; malformed, oversized and unexpected frames close only the offending connection.
+// Runs the built binary; the tests find the learner's workers themselves (/proc) and signal them.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "rollout_protocol.h"
 
@@ -49,25 +52,101 @@ int run(const std::string& args, const fs::path& log) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-// Runs the tiny config in-process and with 2 workers under a test hook (environment variable `hook` = 2:
-// act on one connected worker after 2 fragments). Returns the workers run's log; `same_weights` tells
-// whether both runs ended with identical weights.
-struct HookedRun {
+// Starts xpmarl-train with `args` (its output into `log`) and returns its pid.
+pid_t startTrain(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> argv{const_cast<char*>(kTrain.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kTrain.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int waitExit(pid_t pid) {
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool waitForText(const fs::path& log, const std::string& text, int seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (read(log).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+// Fields of /proc/PID/stat after the command name (which may hold blanks): [0] state, [1] ppid, ...
+std::vector<std::string> procStat(pid_t pid) {
+  const std::string text = read(fs::path("/proc") / std::to_string(pid) / "stat");
+  std::vector<std::string> fields;
+  const std::size_t close = text.rfind(')');
+  if (close == std::string::npos) return fields;
+  std::istringstream in(text.substr(close + 1));
+  for (std::string f; in >> f;) fields.push_back(f);
+  return fields;
+}
+
+// The processes the learner started: its rollout workers.
+std::vector<pid_t> childrenOf(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto f = procStat(static_cast<pid_t>(std::stol(name)));
+    if (f.size() > 1 && std::stol(f[1]) == parent) out.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  return out;
+}
+
+long cpuTicks(pid_t pid) {  // utime + stime
+  const auto f = procStat(pid);
+  return f.size() > 12 ? std::stol(f[11]) + std::stol(f[12]) : -1;
+}
+
+// Runs the tiny config in-process, then with 2 workers, and sends `signal` to one of the workers from outside
+// once the learner has logged its first iteration: with SIGKILL at the moment the worker computes (it then
+// holds a task of the second iteration), with SIGSTOP at once (a stopped worker keeps its connection, so it
+// is given a task it never answers). Returns the workers run's log; `same_weights` tells whether both runs
+// ended with identical weights.
+struct SignalledRun {
   int rc = -1;
   std::string log;
   bool same_weights = false;
 };
-HookedRun runLocallyAndWithAWorkerHook(const fs::path& d, const char* hook, const std::string& worker_args) {
-  HookedRun r;
+SignalledRun runLocallyAndSignalAWorker(const fs::path& d, int signal, const std::vector<std::string>& worker_args) {
+  SignalledRun r;
   const std::string cfg = (d / "config_in.json").string();
   if (run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log") != 0) {
     r.log = read(d / "local.log");
     return r;
   }
-  ::setenv(hook, "2", 1);
-  r.rc = run("--workers 2 " + worker_args + " --config " + cfg + " --out " + (d / "workers").string(), d / "workers.log");
-  ::unsetenv(hook);
-  r.log = read(d / "workers.log");
+  std::vector<std::string> args{"--workers", "2", "--config", cfg, "--out", (d / "workers").string()};
+  args.insert(args.end(), worker_args.begin(), worker_args.end());
+  const fs::path log = d / "workers.log";
+  const pid_t learner = startTrain(args, log);
+  if (waitForText(log, "iter 1/3", 300)) {
+    const std::vector<pid_t> workers = childrenOf(learner);
+    if (!workers.empty()) {
+      const pid_t victim = workers.front();
+      if (signal == SIGKILL) {
+        const long idle = cpuTicks(victim);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (cpuTicks(victim) == idle && std::chrono::steady_clock::now() < deadline)
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      ::kill(victim, signal);
+    }
+  }
+  r.rc = waitExit(learner);
+  r.log = read(log);
   const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
   r.same_weights = !a.empty() && a == b;
   return r;
@@ -76,7 +155,7 @@ HookedRun runLocallyAndWithAWorkerHook(const fs::path& d, const char* hook, cons
 TEST(TrainWorkers, AWorkerKilledMidIterationIsReplacedAndTheRunMatchesInProcessCollection) {
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path d = freshDir("kill");
-  const HookedRun r = runLocallyAndWithAWorkerHook(d, "XPMARL_TEST_KILL_WORKER_AFTER", "");
+  const SignalledRun r = runLocallyAndSignalAWorker(d, SIGKILL, {});
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_NE(r.log.find("killed by signal 9; starting a new one"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("goes back to the queue"), std::string::npos) << r.log;
@@ -89,7 +168,7 @@ TEST(TrainWorkers, AHungWorkerTimesOutIsReplacedAndTheRunMatchesInProcessCollect
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path d = freshDir("hang");
   // SIGSTOP: the worker keeps its connection open but never answers.
-  const HookedRun r = runLocallyAndWithAWorkerHook(d, "XPMARL_TEST_STOP_WORKER_AFTER", "--task-timeout 3");
+  const SignalledRun r = runLocallyAndSignalAWorker(d, SIGSTOP, {"--task-timeout", "3"});
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_NE(r.log.find("no fragment within the task timeout of 3 s"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("killed by signal 9; starting a new one"), std::string::npos) << r.log;

@@ -1,0 +1,228 @@
+#include "eval_protocol.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "core/error.h"
+#include "io/paths.h"
+#include "learned_controllers.h"
+#include "rule_based_controller.h"
+#include "run_session.h"
+
+namespace xpmarl {
+namespace {
+
+// The metrics with a median and mean in the report (the first six as before, then the reference's CD).
+const std::vector<std::string>& statKeys() {
+  static const std::vector<std::string> keys{"collision_rate_agent_agent", "collision_rate_agent_lane",
+                                             "collision_rate_total",       "relative_average_speed",
+                                             "centerline_deviation",       "collision_rate_agent_vehicle",
+                                             "centerline_deviation_reference"};
+  return keys;
+}
+
+// SPEC §6.2: drop the single max and min, then the median of the rest.
+struct Stat {
+  double median = 0, mean = 0;
+};
+Stat trimmed(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  if (v.size() > 2) v = std::vector<double>(v.begin() + 1, v.end() - 1);
+  Stat s;
+  if (v.empty()) return s;
+  const std::size_t n = v.size();
+  s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  for (double x : v) s.mean += x / static_cast<double>(n);
+  return s;
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+// Integers as integers, other numbers with 17 significant digits (they read back to the same double).
+std::string csvNumber(const nlohmann::json& v) {
+  if (v.is_number_integer()) return v.dump();
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
+  return buf;
+}
+
+}  // namespace
+
+nlohmann::json toJson(const EvalProtocol& p) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const EvalModel& m : p.models)
+    models.push_back({{"label", m.label}, {"controller", m.controller}, {"policy", m.policy}});
+  return {{"scenario", p.scenario},
+          {"runs", p.runs},
+          {"background", p.background},
+          {"sample_actions", p.sample_actions},
+          {"stale_respawn_observation", p.stale_respawn_observation},
+          {"models", models}};
+}
+
+EvalProtocol evalProtocolFromJson(const nlohmann::json& j) {
+  try {
+    EvalProtocol p;
+    p.scenario = j.at("scenario").get<std::string>();
+    p.runs = j.at("runs").get<int>();
+    p.background = j.at("background").get<int>();
+    p.sample_actions = j.at("sample_actions").get<bool>();
+    p.stale_respawn_observation = j.at("stale_respawn_observation").get<bool>();
+    for (const auto& m : j.at("models"))
+      p.models.push_back({m.at("label").get<std::string>(), m.at("controller").get<std::string>(),
+                          m.at("policy").get<std::string>()});
+    return p;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("evaluation protocol: ") + e.what());
+  }
+}
+
+const std::vector<std::string>& runValueKeys() {
+  static const std::vector<std::string> keys{"steps",
+                                             "collision_rate_agent_agent",
+                                             "collision_rate_agent_lane",
+                                             "collision_rate_total",
+                                             "collision_rate_agent_vehicle",
+                                             "relative_average_speed",
+                                             "centerline_deviation",
+                                             "centerline_deviation_reference",
+                                             "mean_speed",
+                                             "mean_centerline_distance",
+                                             "sumo_collisions",
+                                             "respawns",
+                                             "episodes",
+                                             "mean_reward_per_agent_step"};
+  return keys;
+}
+
+RunConfig runConfigFor(const EvalProtocol& p, const EvalModel& m, std::uint64_t seed) {
+  RunConfig c;
+  c.scenario = p.scenario;
+  c.agents = 0;  // the scenario's
+  c.steps = 0;
+  c.seed = seed;
+  c.background = p.background;
+  c.controller = m.controller;
+  c.policy = m.policy;
+  c.sample_actions = p.sample_actions && m.controller != "rule";
+  c.stale_respawn_observation = p.stale_respawn_observation;
+  c.progress = false;
+  return c;
+}
+
+EvalRunner::EvalRunner(const EvalProtocol& protocol) : protocol_(protocol) {
+  std::vector<std::string> problems;
+  std::map<std::string, std::shared_ptr<PolicySet>> loaded;  // one load per file, whichever models share it
+  for (const EvalModel& m : protocol_.models) {
+    policies_.emplace_back();
+    if (m.controller == "rule" || m.policy == "random") continue;
+    const std::string where = "--controller " + m.label;
+    const std::size_t before = problems.size();
+    checkReadableFile(where + ": policy", m.policy, problems);
+    if (problems.size() > before) continue;
+    try {
+      auto& set = loaded[m.policy];
+      if (!set) set = std::make_shared<PolicySet>(PolicySet::load(m.policy));
+      checkPolicyFits(parseModelVariant(m.controller), *set, m.policy);
+      policies_.back() = set;
+    } catch (const Error& e) {
+      loaded.erase(m.policy);
+      problems.push_back(where + ": " + e.what());
+    }
+  }
+  if (!problems.empty()) throw ConfigError(problems);
+}
+
+EvalRunner::~EvalRunner() = default;
+
+nlohmann::json EvalRunner::run(int model, std::uint64_t seed) const {
+  const EvalModel& m = protocol_.models.at(static_cast<std::size_t>(model));
+  const RunConfig c = runConfigFor(protocol_, m, seed);
+  std::unique_ptr<Controller> controller;
+  if (m.controller == "rule") {
+    controller = std::make_unique<RuleBasedController>();
+  } else {
+    LearnedControllerDef def;
+    def.variant = parseModelVariant(m.controller);
+    def.policy = m.policy;
+    def.seed = seed;
+    def.sample_actions = protocol_.sample_actions;
+    const auto& weights = policies_[static_cast<std::size_t>(model)];
+    controller = weights ? std::make_unique<LearnedController>(def, weights) : std::make_unique<LearnedController>(def);
+  }
+  return toJson(runSession(c, *controller, nullptr));
+}
+
+nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<nlohmann::json>>& results) {
+  nlohmann::json report{{"scenario", p.scenario},
+                        {"runs", p.runs},
+                        {"background", p.background},
+                        {"sample_actions", p.sample_actions},
+                        {"stale_respawn_observation", p.stale_respawn_observation},
+                        {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
+                        {"models", nlohmann::json::array()}};
+  for (std::size_t mi = 0; mi < p.models.size(); ++mi) {
+    const std::vector<nlohmann::json>& runs = results.at(mi);
+    if (runs.empty()) throw Error("evaluation: no runs of model " + p.models[mi].label);
+    nlohmann::json per_run = nlohmann::json::array();
+    std::vector<std::vector<double>> values(statKeys().size());
+    for (std::size_t seed = 0; seed < runs.size(); ++seed) {
+      const nlohmann::json& r = runs[seed];
+      nlohmann::json row{{"seed", seed}};
+      for (const std::string& k : runValueKeys()) row[k] = r.at(k);
+      per_run.push_back(row);
+      for (std::size_t k = 0; k < statKeys().size(); ++k) values[k].push_back(r.at(statKeys()[k]).get<double>());
+    }
+    nlohmann::json entry{{"model", p.models[mi].label},
+                         {"controller", runs.front().at("controller")},
+                         {"learned_policy", runs.front().at("learned_policy")},
+                         {"runs", per_run}};
+    for (std::size_t k = 0; k < statKeys().size(); ++k) {
+      const Stat s = trimmed(values[k]);
+      entry[statKeys()[k]] = {{"median", s.median}, {"mean", s.mean}};
+    }
+    report["models"].push_back(entry);
+  }
+  return report;
+}
+
+std::string evalMarkdown(const nlohmann::json& report) {
+  std::string md =
+      "| model | CR A-A (%) | CR A-L (%) | CR total (%) | rel. avg. speed (%) | CD (%) | CD, reference's definition (%) "
+      "| learned |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& e : report.at("models")) {
+    auto median = [&](const char* key) { return e.at(key).at("median").get<double>(); };
+    char row[1024];
+    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %s |\n",
+                  e.at("model").get<std::string>().c_str(), median("collision_rate_agent_agent"),
+                  median("collision_rate_agent_lane"), median("collision_rate_total"),
+                  median("relative_average_speed"), median("centerline_deviation"),
+                  median("centerline_deviation_reference"), e.at("learned_policy").get<bool>() ? "yes" : "no");
+    md += row;
+  }
+  return md;
+}
+
+std::string evalRunsCsv(const nlohmann::json& report) {
+  std::string csv = "model,seed";
+  for (const std::string& k : runValueKeys()) csv += "," + k;
+  csv += "\n";
+  for (const auto& e : report.at("models")) {
+    const std::string model = csvField(e.at("model").get<std::string>());
+    for (const auto& r : e.at("runs")) {
+      csv += model + "," + r.at("seed").dump();
+      for (const std::string& k : runValueKeys()) csv += "," + csvNumber(r.at(k));
+      csv += "\n";
+    }
+  }
+  return csv;
+}
+
+}  // namespace xpmarl

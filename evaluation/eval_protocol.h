@@ -1,0 +1,70 @@
+#pragma once
+// The paper's evaluation protocol (SPEC §6.2, §8): each model runs `runs` independent episodes of the testing
+// scenario (default cpm_full: 15 agents, 1,199 recorded steps of a 1,200-step episode, colliding agents
+// re-spawned), seeds 0..runs-1; per metric the single largest and smallest run are dropped and the median
+// (and mean) of the rest is reported. A run is an xpmarl-sumo run (run_session.h) and a pure function of its
+// model, seed and the protocol, so where it runs (which process, in which order) does not change it.
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/run_config.h"
+
+namespace xpmarl {
+
+class PolicySet;
+
+struct EvalModel {
+  std::string label;       // as given to --controller: NAME or NAME:POLICY
+  std::string controller;  // rule, m1..m5
+  std::string policy;      // m1..m5: a policy file or "random"; empty for rule
+};
+
+struct EvalProtocol {
+  std::string scenario = "cpm_full";
+  int runs = 32;
+  int background = 0;
+  bool sample_actions = false;             // learned models: sampled actions, seeded per run
+  bool stale_respawn_observation = false;  // the reference's step order (SPEC §9.2), for every model
+  std::vector<EvalModel> models;
+};
+nlohmann::json toJson(const EvalProtocol& protocol);
+EvalProtocol evalProtocolFromJson(const nlohmann::json& j);  // throws Error for a malformed one
+
+// The values every run reports, in the CSV's column order after model and seed: "steps", the metrics
+// (collision rates, speeds, both centre-line deviations, ...) and the episode bookkeeping.
+const std::vector<std::string>& runValueKeys();
+
+// The configuration of run `seed` of a model.
+RunConfig runConfigFor(const EvalProtocol& protocol, const EvalModel& model, std::uint64_t seed);
+
+// Runs runs of the protocol in this process. Each model's policy file is loaded once, at construction (which
+// so checks every one), and its weights are shared by all the runs of that model; the decision pipeline of
+// each run is built anew from the run's seed, as xpmarl-sumo builds it.
+class EvalRunner {
+ public:
+  explicit EvalRunner(const EvalProtocol& protocol);  // throws ConfigError listing every policy that fails
+  ~EvalRunner();
+  // The run's metrics JSON (as xpmarl-sumo --metrics-output writes it).
+  nlohmann::json run(int model, std::uint64_t seed) const;
+
+ private:
+  EvalProtocol protocol_;
+  std::vector<std::shared_ptr<PolicySet>> policies_;  // per model; null for rule and random networks
+};
+
+// The report of a finished evaluation. results[m][seed]: the run metrics JSON of model m's run `seed`.
+// {"scenario", "runs", "background", "sample_actions", "stale_respawn_observation", "protocol",
+//  "models": [{"model", "controller", "learned_policy", "runs": [{"seed", runValueKeys()...}],
+//              <metric>: {"median", "mean"}}]}
+nlohmann::json evalReport(const EvalProtocol& protocol, const std::vector<std::vector<nlohmann::json>>& results);
+// The medians as a Markdown table, one row per model.
+std::string evalMarkdown(const nlohmann::json& report);
+// One row per run: model, seed, runValueKeys().
+std::string evalRunsCsv(const nlohmann::json& report);
+
+}  // namespace xpmarl

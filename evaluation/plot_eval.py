@@ -1,0 +1,130 @@
+#!/usr/bin/python3
+"""The paper's evaluation figures from xpmarl-eval's per-run CSV (--runs-output): one violin per model for
+collision rate total, relative average speed and centre-line deviation (both definitions), the protocol's
+median (drop the max and min run, median of the rest) marked, and optionally reference medians as markers.
+
+  plot_eval.py --runs runs.csv --out DIR [--reference-medians medians.json]
+  plot_eval.py --check [--reference-medians medians.json]    (exit 0 if the figures can be drawn)
+
+xpmarl-eval --figures DIR calls it. The reference medians file maps a model, by its --controller text (e.g.
+"m2:models/m2.pt") or its NAME ("m2"), to metric values in %, for example
+  {"source": "XP-MARL paper, Fig. 4", "m2": {"collision_rate_total": 1.09}, "m1": {"collision_rate_total": 0.17}}
+("source" is an optional note). Writes DIR/<metric>.png for each metric.
+"""
+import argparse
+import csv
+import json
+import statistics
+import sys
+
+METRICS = [
+    ("collision_rate_total", "collision rate, total (%)"),
+    ("relative_average_speed", "relative average speed (%)"),
+    ("centerline_deviation", "centre-line deviation (%), d / 0.08 m"),
+    ("centerline_deviation_reference", "centre-line deviation (%), the reference's d / (0.45 m x 0.08 m)"),
+]
+
+
+def fail(message):
+    print(f"plot_eval.py: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def protocol_median(values):
+    values = sorted(values)
+    if len(values) > 2:
+        values = values[1:-1]
+    return statistics.median(values)
+
+
+def read_reference(path):
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"--reference-medians '{path}': {e}")
+    if not isinstance(data, dict):
+        fail(f"--reference-medians '{path}': expected a JSON object of models")
+    known = {key for key, _ in METRICS}
+    for model, values in data.items():
+        if model == "source":
+            continue
+        if not isinstance(values, dict):
+            fail(f"--reference-medians '{path}': '{model}' is not an object of metric values")
+        for key, value in values.items():
+            if key not in known:
+                fail(f"--reference-medians '{path}': '{model}': unknown metric '{key}' (known: {', '.join(sorted(known))})")
+            if not isinstance(value, (int, float)) or isinstance(value, bool):
+                fail(f"--reference-medians '{path}': '{model}': '{key}' is not a number")
+    return {k: v for k, v in data.items() if k != "source"}
+
+
+def read_runs(path):
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        fail(f"--runs '{path}': {e}")
+    models = {}
+    for row in rows:
+        models.setdefault(row["model"], []).append(row)
+    if not models:
+        fail(f"--runs '{path}': no runs")
+    return models
+
+
+def reference_for(reference, label):
+    if label in reference:
+        return reference[label]
+    return reference.get(label.split(":", 1)[0], {})
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--runs", help="xpmarl-eval --runs-output CSV")
+    parser.add_argument("--out", help="directory for the PNG files (created if needed)")
+    parser.add_argument("--reference-medians", help="JSON file of reference medians per model")
+    parser.add_argument("--check", action="store_true", help="only check that the figures can be drawn")
+    args = parser.parse_args()
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        fail(f"matplotlib is not available ({e}); install python3-matplotlib")
+    reference = read_reference(args.reference_medians) if args.reference_medians else {}
+    if args.check:
+        return
+    if not args.runs or not args.out:
+        fail("--runs and --out are required")
+    import os
+    os.makedirs(args.out, exist_ok=True)
+    models = read_runs(args.runs)
+    labels = list(models)
+    for key, title in METRICS:
+        values = [[float(r[key]) for r in models[m]] for m in labels]
+        fig, ax = plt.subplots(figsize=(max(4.0, 1.6 * len(labels) + 1.5), 4.0))
+        positions = list(range(1, len(labels) + 1))
+        parts = ax.violinplot(values, positions=positions, showextrema=False)
+        for body in parts["bodies"]:
+            body.set_alpha(0.45)
+        medians = [protocol_median(v) for v in values]
+        ax.scatter(positions, medians, marker="_", s=600, color="black", zorder=3,
+                   label="median (max and min run dropped)")
+        ref = [(p, reference_for(reference, m).get(key)) for p, m in zip(positions, labels)]
+        ref = [(p, v) for p, v in ref if v is not None]
+        if ref:
+            ax.scatter([p for p, _ in ref], [v for _, v in ref], marker="x", s=60, color="red", zorder=4,
+                       label="reference median")
+        ax.set_xticks(positions)
+        ax.set_xticklabels(labels, rotation=20, ha="right", fontsize=8)
+        ax.set_ylabel(title)
+        ax.set_title(f"{title}, {len(values[0])} runs per model", fontsize=9)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, f"{key}.png"), dpi=120)
+        plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
