@@ -1,10 +1,14 @@
 #include "run_session.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 
+#include "core/error.h"
 #include "core/seed.h"
 #include "event_log.h"
+#include "io/paths.h"
 #include "io/progress.h"
 
 namespace xpmarl {
@@ -73,7 +77,9 @@ Scenario resolveScenario(RunConfig& config) {
     for (const auto& f : s.additional) checkReadableFile("scenario additional", f, problems);
     if (!problems.empty()) throw ConfigError(problems);
   }
-  if (config.cav_type != "cpm_lab") s.vehicle_type = config.cav_type;
+  // An explicit type wins over the scenario's, also when it is the default's name.
+  if (!config.cav_type.empty()) s.vehicle_type = config.cav_type;
+  config.cav_type = s.vehicle_type;
   return s;
 }
 
@@ -85,6 +91,9 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
   def.stale_respawn_observation = config.stale_respawn_observation;
   XpEnv env(def);
   RunResult result;
+  for (ContactKind k : {ContactKind::CavRanIntoVehicle, ContactKind::VehicleRanIntoCav, ContactKind::Crossing,
+                        ContactKind::Lateral})
+    result.agent_vehicle_contacts[contactKindName(k)] = 0;
   result.config = config;
   result.scenario = def.scenario.name;
   result.sumo_version = env.sim().sumo().version();
@@ -99,7 +108,9 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
     events->reset(env, -1, 0);
   }
   RunMetrics metrics;
-  ProgressLine line(config.progress ? progress : nullptr, config.steps, "steps");
+  ProgressDef progress_def;
+  progress_def.total = config.steps;
+  ProgressLine line(config.progress ? progress : nullptr, progress_def);
   std::ofstream obs_out;
   if (!config.obs_output.empty()) {
     obs_out.open(config.obs_output, std::ios::trunc);
@@ -114,6 +125,11 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
     result.sumo_collisions += static_cast<std::int64_t>(st.sumo_collisions.size());
     for (bool r : st.respawned) result.respawns += r;
     for (double r : st.rewards) result.reward_sum += r;
+    for (const CollisionRecord& c : st.collision_records)
+      if (c.agent_vehicle) ++result.agent_vehicle_contacts[contactKindName(c.contact)];
+    result.world_vehicles_mean += static_cast<double>(env.sim().background().size());
+    result.background_running_mean += env.sim().runningOwnBackground();
+    result.background_running_max = std::max(result.background_running_max, env.sim().runningOwnBackground());
     if (st.done && t + 1 < config.steps) {
       ++result.episodes;
       env.reset(episodeSeed(config.seed, ++episode));
@@ -123,10 +139,24 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
   }
   line.finish(config.steps);
   if (events) events->close(config.steps);
+  if (config.steps > 0) {
+    result.world_vehicles_mean /= config.steps;
+    result.background_running_mean /= config.steps;
+  }
   result.wall_seconds = line.elapsedSeconds();
   result.metrics = metrics.summary();
   env.sim().sumo().close();
   return result;
+}
+
+std::string backgroundShortfall(const RunResult& r) {
+  const int asked = r.config.background;
+  if (asked <= 0 || r.background_running_mean >= 0.95 * asked) return "";
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "--background %d: %.1f of them drove on average (at most %d); SUMO found no room to insert the rest",
+                asked, r.background_running_mean, r.background_running_max);
+  return buf;
 }
 
 nlohmann::json toJson(const RunResult& r) {
@@ -142,10 +172,15 @@ nlohmann::json toJson(const RunResult& r) {
                         {"collision_rate_total", m.collision_rate_total},
                         {"relative_average_speed", m.relative_average_speed},
                         {"centerline_deviation", m.centerline_deviation},
+                        {"centerline_deviation_reference", m.centerline_deviation_reference},
                         {"mean_speed", m.mean_speed},
                         {"mean_centerline_distance", m.mean_centerline_distance},
                         {"sumo_collisions", r.sumo_collisions},
                         {"respawns", r.respawns},
+                        {"agent_vehicle_contacts", r.agent_vehicle_contacts},
+                        {"world_vehicles_mean", r.world_vehicles_mean},
+                        {"background_running_mean", r.background_running_mean},
+                        {"background_running_max", r.background_running_max},
                         {"scenario", r.scenario},
                         {"episodes", r.episodes + 1},
                         {"mean_reward_per_agent_step", m.steps > 0 ? r.reward_sum / (double(m.steps) * config.agents) : 0.0},

@@ -1,24 +1,58 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB XPMARL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(xpmarl_tests ${XPMARL_TEST_SOURCES})
-target_link_libraries(xpmarl_tests PRIVATE xpmarl_controllers xpmarl_evaluation GTest::gtest GTest::gtest_main)
-# Tests find the project's files through the source tree and ../shared beside it.
-target_compile_definitions(xpmarl_tests PRIVATE
-  XPMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  XPMARL_BINARY_DIR="${CMAKE_BINARY_DIR}")
-# Every test in its own process: libsumo holds one simulation per process.
-gtest_discover_tests(xpmarl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Two lanes (README "Tests"): `ctest -L unit` runs the maths and parsing tests (no SUMO, no programs, under a
+# minute); `ctest -L integration` runs real SUMO, the CPM network, the built programs and ../shared. A test
+# file is a unit test when it is listed here; every other *_test.cpp is an integration test.
+set(XPMARL_UNIT_TESTS
+  action_propagator atomic_file bicycle_model cav_dynamics collision_attribution collision_checker
+  communication_noise geometry_intersection geometry_polyline observation opponent_modeling path_tracker
+  priority_ranker progress random_priority reward road_map run_metrics seed_statistics spawner)
+set(XPMARL_RL_UNIT_TESTS gae networks ppo_loss rollout_protocol tanh_normal train_config)
 
-# Tests of the learning code link LibTorch; they live apart so the main test binary stays torch-free.
-file(GLOB XPMARL_RL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rl/*_test.cpp)
-if(XPMARL_RL_TEST_SOURCES AND TARGET xpmarl_rl)
-  add_executable(xpmarl_rl_tests ${XPMARL_RL_TEST_SOURCES})
-  # The decision-identity test runs the rollout collector in-process and xpmarl-sumo as a binary.
-  target_link_libraries(xpmarl_rl_tests PRIVATE xpmarl_rl xpmarl_training GTest::gtest GTest::gtest_main)
-  add_dependencies(xpmarl_rl_tests xpmarl-sumo)
-  target_compile_definitions(xpmarl_rl_tests PRIVATE
+# Splits the *_test.cpp files of DIR into UNIT_OUT (named in UNIT_NAMES) and INTEGRATION_OUT.
+function(xpmarl_split_tests dir unit_names unit_out integration_out)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  set(unit "")
+  set(integration "")
+  foreach(source ${sources})
+    get_filename_component(name ${source} NAME_WE)
+    string(REGEX REPLACE "_test$" "" name ${name})
+    if(name IN_LIST unit_names)
+      list(APPEND unit ${source})
+    else()
+      list(APPEND integration ${source})
+    endif()
+  endforeach()
+  set(${unit_out} ${unit} PARENT_SCOPE)
+  set(${integration_out} ${integration} PARENT_SCOPE)
+endfunction()
+
+# One test binary per lane and library set; every test runs in its own process (libsumo holds one simulation
+# per process).
+function(xpmarl_test_binary target label timeout)
+  add_executable(${target} ${ARGN})
+  target_compile_definitions(${target} PRIVATE
     XPMARL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" XPMARL_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(xpmarl_rl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} LABELS ${label})
+endfunction()
+
+xpmarl_split_tests(${CMAKE_CURRENT_SOURCE_DIR} "${XPMARL_UNIT_TESTS}" unit_sources integration_sources)
+xpmarl_test_binary(xpmarl_unit_tests unit 60 ${unit_sources})
+target_link_libraries(xpmarl_unit_tests PRIVATE xpmarl xpmarl_evaluation GTest::gtest GTest::gtest_main)
+xpmarl_test_binary(xpmarl_tests integration 600 ${integration_sources})
+target_link_libraries(xpmarl_tests PRIVATE xpmarl_controllers xpmarl_evaluation GTest::gtest GTest::gtest_main)
+# The program tests (xpmarl_sumo_*, xpmarl_eval_*, program_cli_*) run the built binaries.
+add_dependencies(xpmarl_tests xpmarl-sumo xpmarl-eval xpmarl-train xpmarl-bench-env xpmarl-bench-cosim xpmarl-bench-xp xpmarl-seed-stats)
+
+# Tests of the learning code link LibTorch; they live apart so the other test binaries stay torch-free.
+if(TARGET xpmarl_rl)
+  xpmarl_split_tests(${CMAKE_CURRENT_SOURCE_DIR}/rl "${XPMARL_RL_UNIT_TESTS}" rl_unit_sources rl_integration_sources)
+  xpmarl_test_binary(xpmarl_rl_unit_tests unit 60 ${rl_unit_sources})
+  target_link_libraries(xpmarl_rl_unit_tests PRIVATE xpmarl_rl xpmarl_training GTest::gtest GTest::gtest_main)
+  # The decision-identity test runs the rollout collector in-process and xpmarl-sumo as a binary; the worker
+  # tests run xpmarl-train.
+  xpmarl_test_binary(xpmarl_rl_tests integration 600 ${rl_integration_sources})
+  target_link_libraries(xpmarl_rl_tests PRIVATE xpmarl_rl xpmarl_training GTest::gtest GTest::gtest_main)
+  add_dependencies(xpmarl_rl_tests xpmarl-sumo xpmarl-train)
 endif()

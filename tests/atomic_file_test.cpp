@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

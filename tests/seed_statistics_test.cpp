@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "geometry/error.h"
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {

@@ -120,6 +120,8 @@ TEST(XpmarlSumoRun, ShippedPoliciesReproduceTheReportedResults) {
       if (colon != std::string::npos) args += " --policy " XPMARL_SOURCE_DIR "/" + spec.substr(colon + 1);
       if (report.value("sample_actions", false) && colon != std::string::npos) args += " --sample-actions";
       if (report.value("stale_respawn_observation", false)) args += " --stale-respawn-observation";
+      if (report.value("agents", 0) > 0) args += " --agents " + std::to_string(report.at("agents").get<int>());
+      if (report.value("background", 0) > 0) args += " --background " + std::to_string(report.at("background").get<int>());
       for (std::size_t k = 0; k < 2; ++k) {
         const nlohmann::json& reported = model.at("runs").at(k);
         const std::string metrics = scratch("reproduce.json");

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "map/reference_path.h"
 #include "sim/cav_dynamics.h"
 

@@ -78,7 +78,6 @@ class CoSimulation {
 
   // commands: one per agent. Throws Error for a wrong count or a non-finite command (naming the agent).
   StepOutcome step(const std::vector<CavCommand>& commands);
-  int stepCount() const { return steps_; }
 
  private:
   struct Agent {
@@ -108,7 +107,6 @@ class CoSimulation {
   int background_serial_ = 0;
   int running_own_background_ = 0;
   std::mt19937_64 rng_;
-  int steps_ = 0;
 };
 
 }  // namespace xpmarl

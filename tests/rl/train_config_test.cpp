@@ -2,9 +2,11 @@
 // every problem of a bad file reported at once, naming the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
-#include "geometry/error.h"
+#include "core/error.h"
 #include "train_config.h"
 
 namespace xpmarl {
@@ -63,7 +65,7 @@ TEST(TrainConfig, EveryProblemIsReportedAtOnceNamingTheKey) {
   EXPECT_NE(p.find("'training_mode' must be 'reference' or 'clean'"), std::string::npos) << p;
   EXPECT_NE(p.find("must be a multiple of 'fragment_steps'"), std::string::npos) << p;
   EXPECT_NE(p.find("'bootstrap_time_limit' must be true or false"), std::string::npos) << p;
-  EXPECT_NE(p.find("5 problem(s)"), std::string::npos) << p;
+  EXPECT_EQ(std::count(p.begin(), p.end(), '\n'), 4) << "five problems, one line each:\n" << p;
   EXPECT_NE(problems("[1, 2]").find("expected a JSON object"), std::string::npos);
 }
 

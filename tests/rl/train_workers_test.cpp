@@ -1,23 +1,29 @@
 // xpmarl-train with rollout worker processes: a worker killed mid-iteration is replaced, its fragment is
-// collected again, and the run ends with the same weights as in-process collection; malformed, oversized and
-// unexpected frames close only the offending connection. Runs the built binary.
+// collected again, and the run ends with the same weights as in-process collection; a stopped (hung) worker
+// times out the same way; malformed, oversized and unexpected frames close only the offending connection, and
+// a learner fuzzed on loopback with hundreds of random and mutated frames rejects each and trains on unchanged.
+// Runs the built binary; the tests find the learner's workers themselves (/proc) and signal them.
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "rollout_protocol.h"
 
@@ -49,25 +55,101 @@ int run(const std::string& args, const fs::path& log) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
-// Runs the tiny config in-process and with 2 workers under a test hook (environment variable `hook` = 2:
-// act on one connected worker after 2 fragments). Returns the workers run's log; `same_weights` tells
-// whether both runs ended with identical weights.
-struct HookedRun {
+// Starts xpmarl-train with `args` (its output into `log`) and returns its pid.
+pid_t startTrain(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    std::vector<char*> argv{const_cast<char*>(kTrain.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kTrain.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int waitExit(pid_t pid) {
+  int status = 0;
+  if (::waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool waitForText(const fs::path& log, const std::string& text, int seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (read(log).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+// Fields of /proc/PID/stat after the command name (which may hold blanks): [0] state, [1] ppid, ...
+std::vector<std::string> procStat(pid_t pid) {
+  const std::string text = read(fs::path("/proc") / std::to_string(pid) / "stat");
+  std::vector<std::string> fields;
+  const std::size_t close = text.rfind(')');
+  if (close == std::string::npos) return fields;
+  std::istringstream in(text.substr(close + 1));
+  for (std::string f; in >> f;) fields.push_back(f);
+  return fields;
+}
+
+// The processes the learner started: its rollout workers.
+std::vector<pid_t> childrenOf(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto f = procStat(static_cast<pid_t>(std::stol(name)));
+    if (f.size() > 1 && std::stol(f[1]) == parent) out.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  return out;
+}
+
+long cpuTicks(pid_t pid) {  // utime + stime
+  const auto f = procStat(pid);
+  return f.size() > 12 ? std::stol(f[11]) + std::stol(f[12]) : -1;
+}
+
+// Runs the tiny config in-process, then with 2 workers, and sends `signal` to one of the workers from outside
+// once the learner has logged its first iteration: with SIGKILL at the moment the worker computes (it then
+// holds a task of the second iteration), with SIGSTOP at once (a stopped worker keeps its connection, so it
+// is given a task it never answers). Returns the workers run's log; `same_weights` tells whether both runs
+// ended with identical weights.
+struct SignalledRun {
   int rc = -1;
   std::string log;
   bool same_weights = false;
 };
-HookedRun runLocallyAndWithAWorkerHook(const fs::path& d, const char* hook, const std::string& worker_args) {
-  HookedRun r;
+SignalledRun runLocallyAndSignalAWorker(const fs::path& d, int signal, const std::vector<std::string>& worker_args) {
+  SignalledRun r;
   const std::string cfg = (d / "config_in.json").string();
   if (run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log") != 0) {
     r.log = read(d / "local.log");
     return r;
   }
-  ::setenv(hook, "2", 1);
-  r.rc = run("--workers 2 " + worker_args + " --config " + cfg + " --out " + (d / "workers").string(), d / "workers.log");
-  ::unsetenv(hook);
-  r.log = read(d / "workers.log");
+  std::vector<std::string> args{"--workers", "2", "--config", cfg, "--out", (d / "workers").string()};
+  args.insert(args.end(), worker_args.begin(), worker_args.end());
+  const fs::path log = d / "workers.log";
+  const pid_t learner = startTrain(args, log);
+  if (waitForText(log, "iter 1/3", 300)) {
+    const std::vector<pid_t> workers = childrenOf(learner);
+    if (!workers.empty()) {
+      const pid_t victim = workers.front();
+      if (signal == SIGKILL) {
+        const long idle = cpuTicks(victim);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (cpuTicks(victim) == idle && std::chrono::steady_clock::now() < deadline)
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      ::kill(victim, signal);
+    }
+  }
+  r.rc = waitExit(learner);
+  r.log = read(log);
   const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
   r.same_weights = !a.empty() && a == b;
   return r;
@@ -76,7 +158,7 @@ HookedRun runLocallyAndWithAWorkerHook(const fs::path& d, const char* hook, cons
 TEST(TrainWorkers, AWorkerKilledMidIterationIsReplacedAndTheRunMatchesInProcessCollection) {
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path d = freshDir("kill");
-  const HookedRun r = runLocallyAndWithAWorkerHook(d, "XPMARL_TEST_KILL_WORKER_AFTER", "");
+  const SignalledRun r = runLocallyAndSignalAWorker(d, SIGKILL, {});
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_NE(r.log.find("killed by signal 9; starting a new one"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("goes back to the queue"), std::string::npos) << r.log;
@@ -89,7 +171,7 @@ TEST(TrainWorkers, AHungWorkerTimesOutIsReplacedAndTheRunMatchesInProcessCollect
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path d = freshDir("hang");
   // SIGSTOP: the worker keeps its connection open but never answers.
-  const HookedRun r = runLocallyAndWithAWorkerHook(d, "XPMARL_TEST_STOP_WORKER_AFTER", "--task-timeout 3");
+  const SignalledRun r = runLocallyAndSignalAWorker(d, SIGSTOP, {"--task-timeout", "3"});
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_NE(r.log.find("no fragment within the task timeout of 3 s"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("killed by signal 9; starting a new one"), std::string::npos) << r.log;
@@ -175,6 +257,105 @@ TEST(TrainWorkers, BadFramesCloseOnlyThatConnection) {
     EXPECT_NE(log.find(reason), std::string::npos) << "no '" << reason << "' in:\n" << log;
   EXPECT_NE(log.find("iter 3/3"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(d / "run" / "final_policy.pt"));
+  if (!HasFailure()) fs::remove_all(d);
+}
+
+// What a fuzzing peer sends: random bytes; a well-formed header (any type, any length up to 4 KiB) over random
+// or short bodies; a valid hello with bytes flipped; a valid hello followed by a random "fragment" (the learner
+// has handed that peer a task by then, so the fragment decoder itself reads the random body).
+std::string fuzzFrame(std::mt19937& rng) {
+  std::uniform_int_distribution<int> byte(0, 255);
+  auto bytes = [&](std::size_t n) {
+    std::string s(n, '\0');
+    for (char& c : s) c = static_cast<char>(byte(rng));
+    return s;
+  };
+  const std::string hello = xpmarl::encodeFrame(xpmarl::MessageType::Hello, xpmarl::encodeHello({}));
+  switch (rng() % 4) {
+    case 0:
+      return bytes(1 + rng() % 200);
+    case 1: {
+      const std::uint32_t length = rng() % 4097;
+      return header(static_cast<std::uint8_t>(rng() % 8), length) + bytes(rng() % 2 ? length : rng() % (length + 1));
+    }
+    case 2: {
+      std::string m = hello;
+      for (int k = 1 + rng() % 3; k > 0; --k) m[rng() % m.size()] = static_cast<char>(byte(rng));
+      return m;
+    }
+    default: {
+      const std::uint32_t length = rng() % 4097;
+      return hello + header(5, length) + bytes(length);
+    }
+  }
+}
+
+// Connects, sends `bytes`, ends its side of the stream and waits (at most 10 s) until the learner closes
+// the connection (an orderly close or a reset).
+bool fuzzOnce(int port, const std::string& bytes) {
+  const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bool closed = false;
+  if (::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+    ::send(s, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+    ::shutdown(s, SHUT_WR);
+    timeval tv{10, 0};
+    ::setsockopt(s, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    char buf[4096];
+    ssize_t r;
+    while ((r = ::recv(s, buf, sizeof buf, 0)) > 0) {
+    }
+    // A close with our bytes still unread in the learner's buffer arrives as a reset; a timeout is EAGAIN.
+    closed = r == 0 || (r < 0 && errno == ECONNRESET);
+  }
+  ::close(s);
+  return closed;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+// A learner that waits for remote workers (--workers 0 --listen) is fuzzed before any real worker exists: 300
+// connections with random and mutated frames, each of which it must close with a logged reason. Then a real
+// worker connects and the run ends with the weights of in-process collection: nothing a fuzzer sent got in.
+TEST(TrainWorkers, ALearnerFuzzedOnLoopbackRejectsEveryBadFrameAndTrainsOnUnchanged) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path d = freshDir("fuzz");
+  const std::string cfg = (d / "config_in.json").string();
+  ASSERT_EQ(run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log"), 0)
+      << read(d / "local.log");
+  const int port = freePort();
+  const std::string address = "127.0.0.1:" + std::to_string(port);
+  const fs::path log = d / "learner.log";
+  const pid_t learner =
+      startTrain({"--workers", "0", "--listen", address, "--config", cfg, "--out", (d / "remote").string()}, log);
+  ASSERT_GT(learner, 0);
+  bool listening = false;  // the learner is up once a plain connection is accepted and closed
+  for (int k = 0; k < 200 && !listening; ++k) {
+    listening = fuzzOnce(port, "x");
+    if (!listening) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(listening) << read(log);
+  std::mt19937 rng(20261216);
+  constexpr int kFrames = 300;
+  int closed = 0;
+  for (int k = 0; k < kFrames; ++k) closed += fuzzOnce(port, fuzzFrame(rng));
+  EXPECT_EQ(closed, kFrames) << "connections the learner did not close within 10 s";
+  const pid_t worker = startTrain({"worker", "--learner", address}, d / "worker.log");
+  const int rc = waitExit(learner);
+  waitExit(worker);
+  const std::string text = read(log);
+  ASSERT_EQ(rc, 0) << text;
+  EXPECT_GE(count(text, "closing the connection of"), static_cast<std::size_t>(kFrames + 1)) << text;
+  EXPECT_EQ(count(text, "): \n"), 0u) << "a connection closed without a reason:\n" << text;
+  const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "remote" / "final_policy.pt");
+  EXPECT_TRUE(!a.empty() && a == b) << "the fuzzed run ended with other weights than in-process collection";
   if (!HasFailure()) fs::remove_all(d);
 }
 
