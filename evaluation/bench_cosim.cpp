@@ -2,8 +2,13 @@
 //   1. 4 CAVs on the 24 intersection routes, rule-based controller (full step: controller, dynamics,
 //      placement, SUMO step, collision checks, respawns);
 //   2. 15 CAVs on the 40 loop routes, the same;
-//   3. bare SUMO: 15 SUMO-driven vehicles on the loop routes, nothing else, through the same bridge.
-// usage: xpmarl-bench-cosim [--net-dir DIR] [--steps N] [--metrics-output FILE]
+//   3. bare SUMO: 15 SUMO-driven vehicles on the loop routes, nothing else, through the same bridge;
+// and with --scale-scenario FILE (a generated scenario, xpmarl-generate), the scale case of issue 10:
+//   4. --scale-cavs CAVs under M1 (--scale-policy, level-batched decisions) + --scale-vehicles SUMO-driven
+//      vehicles (--background) on that network;
+//   5. bare SUMO with cavs + vehicles SUMO-driven vehicles on the scenario's routes, through the same bridge.
+// Each case reports steps/s and ms per step; the scale rows also the vehicles actually driving.
+// usage: xpmarl-bench-cosim [--net-dir DIR] [--steps N] [--scale-scenario FILE ...] [--metrics-output FILE]
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -13,6 +18,8 @@
 
 #include "io/atomic_file.h"
 #include "io/cli.h"
+#include "io/run_config.h"
+#include "learned_controllers.h"
 #include "rule_based_controller.h"
 #include "run_session.h"
 
@@ -23,6 +30,7 @@ struct Measured {
   int agents;
   int steps;
   double seconds;
+  double vehicles = -1;  // SUMO-driven vehicles per step on average (-1: not measured)
 };
 
 Measured coSimulation(const std::string& name, const std::string& dir, const std::string& routes, int agents,
@@ -39,11 +47,14 @@ Measured coSimulation(const std::string& name, const std::string& dir, const std
   return {name, agents, steps, r.wall_seconds};
 }
 
-Measured bareSumo(const std::string& dir, int vehicles, int steps) {
+// Bare SUMO through the bridge: `vehicles` SUMO-driven vehicles on the loaded named routes, topped up as they
+// arrive; only SUMO steps are timed.
+Measured bareSumo(const std::string& name, const std::string& net, const std::vector<std::string>& routes_files,
+                  const std::vector<std::string>& additional, int vehicles, int steps) {
   xpmarl::SumoConnectionDef def;
-  def.net_file = dir + "/cpm.net.xml";
-  def.route_files = {dir + "/cpm_loops.rou.xml"};
-  def.additional_files = {dir + "/cpm_vtypes.add.xml"};
+  def.net_file = net;
+  def.route_files = routes_files;
+  def.additional_files = additional;
   auto sumo = xpmarl::SumoBridge::open(def);
   std::vector<std::string> routes = sumo->routeIds();
   int serial = 0;
@@ -52,15 +63,37 @@ Measured bareSumo(const std::string& dir, int vehicles, int steps) {
     ++serial;
   };
   for (int i = 0; i < vehicles; ++i) add();
+  double driving = 0;
   auto t0 = std::chrono::steady_clock::now();
   for (int t = 0; t < steps; ++t) {
     sumo->step();
-    // Keep the count: a vehicle at the end of its one-lap route is replaced at once.
+    // Keep the count: a vehicle at the end of its route is replaced at once.
     for (std::size_t k = sumo->arrivedIds().size(); k > 0; --k) add();
+    driving += static_cast<double>(sumo->vehicleIds().size());
   }
   double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sumo->close();
-  return {"bare SUMO, 15 SUMO-driven vehicles on the loops", vehicles, steps, s};
+  return {name, vehicles, steps, s, driving / steps};
+}
+
+// The scale case: CAVs under M1 with level-batched decisions, plus SUMO-driven --background vehicles.
+Measured scaleCoSimulation(const std::string& scenario, int cavs, int vehicles, const std::string& policy, int steps) {
+  xpmarl::RunConfig c;
+  c.scenario = scenario;
+  c.agents = cavs;
+  c.background = vehicles;
+  c.steps = steps;
+  c.controller = "m1";
+  c.policy = policy;
+  c.progress = false;
+  xpmarl::LearnedControllerDef def;
+  def.variant = xpmarl::ModelVariant::M1;
+  def.policy = policy;
+  xpmarl::LearnedController controller(def);
+  const xpmarl::RunResult r = xpmarl::runSession(c, controller, nullptr);
+  if (const std::string w = xpmarl::backgroundShortfall(r); !w.empty())
+    std::fprintf(stderr, "xpmarl-bench-cosim: warning: %s\n", w.c_str());
+  return {"co-simulation, M1 CAVs + SUMO vehicles (scale)", cavs, steps, r.wall_seconds, r.world_vehicles_mean};
 }
 
 int benchmark(int argc, char** argv) {
@@ -74,21 +107,48 @@ int benchmark(int argc, char** argv) {
       ->type_name("DIR")
       ->check(xpmarl::existingDirectory());
   app.add_option("--steps", steps, "control steps per case")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  std::string scale_scenario, scale_policy = xpmarl::defaultModelsDir() + "/m1.pt";
+  int scale_cavs = 200, scale_vehicles = 800, scale_steps = 600;
+  bool cpm_off = false;
+  app.add_option("--scale-scenario", scale_scenario, "a generated scenario JSON for the scale case (cases 4, 5)")
+      ->type_name("FILE")
+      ->check(xpmarl::inputFile());
+  app.add_option("--scale-cavs", scale_cavs, "CAVs in the scale case")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_option("--scale-vehicles", scale_vehicles, "SUMO-driven vehicles beside them (--background)")
+      ->type_name("N")
+      ->check(xpmarl::integerAtLeast(0));
+  app.add_option("--scale-policy", scale_policy, "the M1 policy of the scale case")->type_name("FILE")->check(xpmarl::inputFile());
+  app.add_option("--scale-steps", scale_steps, "control steps of the scale cases")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_flag("--no-cpm", cpm_off, "skip the CPM cases 1-3");
   app.add_option("--metrics-output", metrics_output, "the rows as JSON")
       ->type_name("FILE")
       ->check(xpmarl::outputFile());
   if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;
-  std::vector<Measured> rows{
-      coSimulation("co-simulation, CAVs on the intersection routes", dir, "cpm_intersection.rou.xml", 4, steps),
-      coSimulation("co-simulation, CAVs on the loop routes", dir, "cpm_loops.rou.xml", 15, steps),
-      bareSumo(dir, 15, steps)};
+  std::vector<Measured> rows;
+  if (!cpm_off) {
+    rows.push_back(coSimulation("co-simulation, CAVs on the intersection routes", dir, "cpm_intersection.rou.xml", 4, steps));
+    rows.push_back(coSimulation("co-simulation, CAVs on the loop routes", dir, "cpm_loops.rou.xml", 15, steps));
+    rows.push_back(bareSumo("bare SUMO, 15 SUMO-driven vehicles on the loops", dir + "/cpm.net.xml",
+                            {dir + "/cpm_loops.rou.xml"}, {dir + "/cpm_vtypes.add.xml"}, 15, steps));
+  }
+  if (!scale_scenario.empty()) {
+    xpmarl::RunConfig files;
+    files.scenario = scale_scenario;
+    xpmarl::resolveScenario(files);
+    rows.push_back(scaleCoSimulation(scale_scenario, scale_cavs, scale_vehicles, scale_policy, scale_steps));
+    rows.push_back(bareSumo("bare SUMO, the same number of SUMO-driven vehicles", files.net, files.routes,
+                            files.additional, scale_cavs + scale_vehicles, scale_steps));
+  }
   nlohmann::json j = nlohmann::json::array();
-  std::printf("%-48s %7s %7s %12s %16s\n", "case", "agents", "steps", "steps/s", "agent-steps/s");
+  std::printf("%-48s %7s %7s %10s %9s %14s %10s\n", "case", "agents", "steps", "steps/s", "ms/step", "agent-steps/s",
+              "vehicles");
   for (const Measured& m : rows) {
     const double rate = m.steps / m.seconds;
-    std::printf("%-48s %7d %7d %12.0f %16.0f\n", m.name.c_str(), m.agents, m.steps, rate, rate * m.agents);
+    std::printf("%-48s %7d %7d %10.1f %9.2f %14.0f %10.1f\n", m.name.c_str(), m.agents, m.steps, rate, 1000 / rate,
+                rate * m.agents, m.vehicles);
     j.push_back({{"case", m.name}, {"agents", m.agents}, {"steps", m.steps}, {"seconds", m.seconds},
-                 {"steps_per_s", rate}, {"agent_steps_per_s", rate * m.agents}});
+                 {"steps_per_s", rate}, {"ms_per_step", 1000 / rate}, {"agent_steps_per_s", rate * m.agents},
+                 {"sumo_vehicles_mean", m.vehicles}});
   }
   if (!metrics_output.empty()) xpmarl::writeFileAtomically(metrics_output, j.dump(2) + "\n");
   return 0;

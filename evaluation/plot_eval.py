@@ -4,12 +4,17 @@ collision rate total, relative average speed and centre-line deviation (both def
 median (drop the max and min run, median of the rest) marked, and optionally reference medians as markers.
 
   plot_eval.py --runs runs.csv --out DIR [--reference-medians medians.json]
+  plot_eval.py --runs ours.csv --runs authors=authors.csv --group-seeds --out DIR [--reference-medians ...]
   plot_eval.py --check [--reference-medians medians.json]    (exit 0 if the figures can be drawn)
 
 xpmarl-eval --figures DIR calls it. The reference medians file maps a model, by its --controller text (e.g.
 "m2:models/m2.pt") or its NAME ("m2"), to metric values in %, for example
   {"source": "XP-MARL paper, Fig. 4", "m2": {"collision_rate_total": 1.09}, "m1": {"collision_rate_total": 0.17}}
 ("source" is an optional note). Writes DIR/<metric>.png for each metric.
+
+--runs may be repeated; PREFIX=FILE puts "PREFIX " before that file's model labels. --group-seeds pools the
+entries NAME:POLICY of one NAME (the training seeds of a model) into one violin over all their runs; its
+marker is then the median over seeds of each seed's protocol median (docs/RESULTS.md, xpmarl-seed-stats).
 """
 import argparse
 import csv
@@ -59,18 +64,23 @@ def read_reference(path):
     return {k: v for k, v in data.items() if k != "source"}
 
 
-def read_runs(path):
+def read_runs(spec, group_seeds, models):
+    """Adds the runs of one --runs [PREFIX=]FILE to models: label -> {seed label -> rows}."""
+    prefix, path = spec.split("=", 1) if "=" in spec else ("", spec)
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
         fail(f"--runs '{path}': {e}")
-    models = {}
-    for row in rows:
-        models.setdefault(row["model"], []).append(row)
-    if not models:
+    if not rows:
         fail(f"--runs '{path}': no runs")
-    return models
+    for row in rows:
+        if "model" not in row:
+            fail(f"--runs '{path}': no 'model' column (not an xpmarl-eval --runs-output CSV)")
+        label = row["model"].split(":", 1)[0] if group_seeds else row["model"]
+        if prefix:
+            label = f"{prefix} {label}"
+        models.setdefault(label, {}).setdefault(row["model"], []).append(row)
 
 
 def reference_for(reference, label):
@@ -81,7 +91,8 @@ def reference_for(reference, label):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--runs", help="xpmarl-eval --runs-output CSV")
+    parser.add_argument("--runs", action="append", help="xpmarl-eval --runs-output CSV, [PREFIX=]FILE (repeatable)")
+    parser.add_argument("--group-seeds", action="store_true", help="one violin per model NAME over all its seeds")
     parser.add_argument("--out", help="directory for the PNG files (created if needed)")
     parser.add_argument("--reference-medians", help="JSON file of reference medians per model")
     parser.add_argument("--check", action="store_true", help="only check that the figures can be drawn")
@@ -99,27 +110,34 @@ def main():
         fail("--runs and --out are required")
     import os
     os.makedirs(args.out, exist_ok=True)
-    models = read_runs(args.runs)
+    models = {}
+    for spec in args.runs:
+        read_runs(spec, args.group_seeds, models)
     labels = list(models)
     for key, title in METRICS:
-        values = [[float(r[key]) for r in models[m]] for m in labels]
+        values = [[float(r[key]) for seed in models[m].values() for r in seed] for m in labels]
         fig, ax = plt.subplots(figsize=(max(4.0, 1.6 * len(labels) + 1.5), 4.0))
         positions = list(range(1, len(labels) + 1))
         parts = ax.violinplot(values, positions=positions, showextrema=False)
         for body in parts["bodies"]:
             body.set_alpha(0.45)
-        medians = [protocol_median(v) for v in values]
+        medians = [statistics.median([protocol_median([float(r[key]) for r in seed]) for seed in models[m].values()])
+                   for m in labels]
         ax.scatter(positions, medians, marker="_", s=600, color="black", zorder=3,
-                   label="median (max and min run dropped)")
-        ref = [(p, reference_for(reference, m).get(key)) for p, m in zip(positions, labels)]
+                   label="median over seeds of the protocol median" if args.group_seeds
+                   else "median (max and min run dropped)")
+        ref = [(p, reference_for(reference, m.split(" ")[-1])) for p, m in zip(positions, labels)]
+        ref = [(p, r.get(key)) for p, r in ref]
         ref = [(p, v) for p, v in ref if v is not None]
         if ref:
             ax.scatter([p for p, _ in ref], [v for _, v in ref], marker="x", s=60, color="red", zorder=4,
                        label="reference median")
         ax.set_xticks(positions)
-        ax.set_xticklabels(labels, rotation=20, ha="right", fontsize=8)
+        ticks = [f"{m}\n({len(models[m])} seed{'s' if len(models[m]) > 1 else ''})" if args.group_seeds else m for m in labels]
+        ax.set_xticklabels(ticks, rotation=20, ha="right", fontsize=8)
         ax.set_ylabel(title)
-        ax.set_title(f"{title}, {len(values[0])} runs per model", fontsize=9)
+        per_seed = len(next(iter(models[labels[0]].values())))
+        ax.set_title(f"{title}, {per_seed} runs per policy", fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(args.out, f"{key}.png"), dpi=120)
