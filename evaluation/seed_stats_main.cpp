@@ -1,7 +1,7 @@
 // xpmarl-seed-stats: the statistics over training seeds (seed_statistics.h) from xpmarl-eval reports. Every
 // model entry of the reports whose label is NAME:POLICY (or NAME) is one seed of model NAME (m1..m5, rule), in
 // the order given; the per-run values are the report's. For each model and metric (CR total, agent-agent,
-// agent-lane, relative average speed): every seed's value, the median over seeds with its 95 % hierarchical
+// agent-lane, agent-vehicle, relative average speed): every seed's value, the median over seeds with its 95 % hierarchical
 // bootstrap interval; the change relative to --baseline with its interval; and for every other model the
 // one-sided exact permutation test "model < baseline" on the per-seed values. The test has that direction for
 // every metric: for a collision rate a small p favours the model, for the speed it says the model is slower.
@@ -25,7 +25,8 @@
 namespace {
 
 const std::vector<std::string> kMetrics{"collision_rate_total", "collision_rate_agent_agent",
-                                        "collision_rate_agent_lane", "relative_average_speed"};
+                                        "collision_rate_agent_lane", "collision_rate_agent_vehicle",
+                                        "relative_average_speed"};
 
 struct Seed {
   std::string label;  // NAME:POLICY as in the report

@@ -46,6 +46,7 @@ nlohmann::json entry(const std::string& label, double base, double step) {
                     {"collision_rate_total", base + k * step},
                     {"collision_rate_agent_agent", base},
                     {"collision_rate_agent_lane", 0.0},
+                    {"collision_rate_agent_vehicle", 0.0},
                     {"relative_average_speed", 88.0 + k}});
   return {{"model", label}, {"runs", runs}};
 }

@@ -7,6 +7,8 @@ usage: training/plot_learning_curves.py [--out models/learning_curves.png] [--sm
 A model given several CSVs (one per training seed) is drawn as the mean over seeds with the min-max band.
 --reference reads a SigmaRL run's reward*_data.json ("episode_reward_mean_list", one value per iteration),
 drawn dashed. Curves are moving averages over --smooth iterations (1: raw). Needs Debian's python3-matplotlib.
+--table FILE also writes the raw rewards' windows as Markdown (means over iterations 0-59, 15-29, 100-149,
+100-249; median of the last 50), one column per seed and per reference: the numbers of docs/TRAINING-PARITY.md.
 """
 import argparse
 import csv
@@ -63,14 +65,17 @@ def main():
     p.add_argument("--out", default="models/learning_curves.png")
     p.add_argument("--smooth", type=int, default=5, help="moving-average window in iterations (default 5)")
     p.add_argument("--reference", action="append", default=[], help="LABEL=DATA_JSON of a SigmaRL run")
+    p.add_argument("--table", help="write the reward windows of every seed and reference as Markdown")
     p.add_argument("runs", nargs="+", help="LABEL=CSV[,CSV...]")
     a = p.parse_args()
+    columns = []  # (name, raw rewards)
     if a.smooth < 1:
         fail("--smooth must be >= 1")
     fig, (ax_r, ax_c) = plt.subplots(2, 1, figsize=(9, 8), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
     for spec in a.runs:
         label, files = split(spec)
         seeds = [read_csv(f) for f in files.split(",")]
+        columns += [(f"{label} s{k}" if len(seeds) > 1 else label, r) for k, (r, _) in enumerate(seeds)]
         n = min(len(r) for r, _ in seeds)
         if n == 0:
             fail(f"'{files}': no iterations")
@@ -89,6 +94,7 @@ def main():
     for spec in a.reference:
         label, path = split(spec)
         r = read_reference(path)
+        columns.append((f"{label} (reference)", r))
         ax_r.plot(range(len(r)), smooth(r, a.smooth), "--", label=f"{label} (reference, 1 seed)")
     ax_r.set_ylabel(f"mean episode reward per agent ({a.smooth}-iteration mean)")
     ax_r.set_title("training on cpm_intersection (4 agents, 4,096 env-steps per iteration)")
@@ -101,6 +107,28 @@ def main():
     fig.tight_layout()
     fig.savefig(a.out, dpi=110)
     print(f"wrote {a.out}")
+    if a.table:
+        write_table(a.table, columns)
+
+
+def write_table(path, columns):
+    def mean(v, lo, hi):
+        w = v[lo:hi + 1]
+        return f"{sum(w) / len(w):.2f}" if len(w) == hi - lo + 1 else "-"
+
+    def median(v):
+        w = sorted(v[-50:])
+        return f"{(w[(len(w) - 1) // 2] + w[len(w) // 2]) / 2:.2f}" if len(v) >= 50 else "-"
+
+    rows = [("iterations 0-59", lambda v: mean(v, 0, 59)), ("iterations 15-29", lambda v: mean(v, 15, 29)),
+            ("iterations 100-149", lambda v: mean(v, 100, 149)), ("iterations 100-249", lambda v: mean(v, 100, 249)),
+            ("last 50, median", median)]
+    lines = ["| mean episode reward | " + " | ".join(n for n, _ in columns) + " |",
+             "|---" * (len(columns) + 1) + "|"]
+    lines += [f"| {name} | " + " | ".join(f(v) for _, v in columns) + " |" for name, f in rows]
+    with open(path, "w") as out:
+        out.write("\n".join(lines) + "\n")
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":
