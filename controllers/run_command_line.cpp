@@ -82,11 +82,11 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
       ->default_str("");
   app.add_option("--agents", c.agents, "number of CAVs (a scenario's own number if not given)")
       ->type_name("N")
-      ->check(integerAtLeast(1));
+      ->transform(integerAtLeast(1));
   app.add_option("--steps", c.steps, "control steps of 50 ms (a scenario's episode length - 1 if not given)")
       ->type_name("N")
-      ->check(integerAtLeast(1));
-  app.add_option("--seed", c.seed, "run seed, 0 .. 2^64-1")->type_name("N")->check(unsignedInteger());
+      ->transform(integerAtLeast(1));
+  app.add_option("--seed", c.seed, "run seed, 0 .. 2^64-1")->type_name("N")->transform(unsignedInteger());
   app.add_option("--controller", c.controller,
                  "m1 XP-MARL, m2 MAPPO, m3 opponent modelling, m4 random priorities, m5 communication noise, "
                  "or rule (the rule-based baseline)")
@@ -111,7 +111,7 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
       ->type_name("FILE");
   app.add_option("--background", c.background, "SUMO-driven vehicles kept on the net")
       ->type_name("N")
-      ->check(integerAtLeast(0));
+      ->transform(integerAtLeast(0));
   app.add_option("--fcd-output", c.fcd_output, "SUMO floating car data (positions with 6 decimals)")
       ->type_name("FILE");
   app.add_option("--metrics-output", c.metrics_output, "metrics of the run as JSON")->type_name("FILE");
@@ -122,12 +122,12 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
                  "connect to a running SUMO server on this port (with --gui: the port for sumo-gui); "
                  "0: embedded SUMO")
       ->type_name("PORT")
-      ->check(integerIn(0, 65535));
+      ->transform(integerIn(0, 65535));
   app.add_option("--sumo-host", c.sumo_host, "host of the SUMO server")->type_name("HOST");
   app.add_option("--vmas-drag", c.vmas_drag, "VMAS velocity filter of the CPM reproduction (on|off)")
       ->type_name("on|off")
       ->default_str("on")
-      ->check(onOff());
+      ->transform(onOff());
   app.add_option("--cav-type", c.cav_type,
                  "SUMO vehicle type of CAVs and background vehicles (default: the scenario's, cpm_lab)")
       ->type_name("TYPE")

@@ -106,19 +106,19 @@ int benchmark(int argc, char** argv) {
   app.add_option("--net-dir", dir, "directory of cpm.net.xml, its routes and cpm_vtypes.add.xml")
       ->type_name("DIR")
       ->check(xpmarl::existingDirectory());
-  app.add_option("--steps", steps, "control steps per case")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_option("--steps", steps, "control steps per case")->type_name("N")->transform(xpmarl::integerAtLeast(1));
   std::string scale_scenario, scale_policy = xpmarl::defaultModelsDir() + "/m1.pt";
   int scale_cavs = 200, scale_vehicles = 800, scale_steps = 600;
   bool cpm_off = false;
   app.add_option("--scale-scenario", scale_scenario, "a generated scenario JSON for the scale case (cases 4, 5)")
       ->type_name("FILE")
       ->check(xpmarl::inputFile());
-  app.add_option("--scale-cavs", scale_cavs, "CAVs in the scale case")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_option("--scale-cavs", scale_cavs, "CAVs in the scale case")->type_name("N")->transform(xpmarl::integerAtLeast(1));
   app.add_option("--scale-vehicles", scale_vehicles, "SUMO-driven vehicles beside them (--background)")
       ->type_name("N")
-      ->check(xpmarl::integerAtLeast(0));
+      ->transform(xpmarl::integerAtLeast(0));
   app.add_option("--scale-policy", scale_policy, "the M1 policy of the scale case")->type_name("FILE")->check(xpmarl::inputFile());
-  app.add_option("--scale-steps", scale_steps, "control steps of the scale cases")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_option("--scale-steps", scale_steps, "control steps of the scale cases")->type_name("N")->transform(xpmarl::integerAtLeast(1));
   app.add_flag("--no-cpm", cpm_off, "skip the CPM cases 1-3");
   app.add_option("--metrics-output", metrics_output, "the rows as JSON")
       ->type_name("FILE")

@@ -102,11 +102,11 @@ int benchmark(int argc, char** argv) {
   xpmarl::configureApp(app);
   app.add_option("--seconds", seconds, "wall-clock budget per measurement")
       ->type_name("S")
-      ->check(xpmarl::numberAbove(0));
+      ->transform(xpmarl::numberAbove(0));
   app.add_option("--processes", processes, "process counts to measure, comma-separated")
       ->type_name("N,...")
       ->delimiter(',')
-      ->check(xpmarl::integerAtLeast(1));
+      ->transform(xpmarl::integerAtLeast(1));
   app.add_option("--scenario", scenarios, "scenarios to measure (names or files), comma-separated or repeated")
       ->type_name("NAME,...")
       ->delimiter(',');

@@ -128,10 +128,10 @@ int benchmark(int argc, char** argv) {
                "propagation) for 15 and 200 agents: sequential, level-batched, opponent modelling.",
                "xpmarl-bench-xp");
   xpmarl::configureApp(app);
-  app.add_option("--steps", steps, "measured steps per case")->type_name("N")->check(xpmarl::integerAtLeast(1));
+  app.add_option("--steps", steps, "measured steps per case")->type_name("N")->transform(xpmarl::integerAtLeast(1));
   app.add_option("--seed", seed, "seed of the networks and the random inputs, 0 .. 2^64-1")
       ->type_name("N")
-      ->check(xpmarl::unsignedInteger());
+      ->transform(xpmarl::unsignedInteger());
   app.add_option("--metrics-output", metrics_output, "the rows as JSON")
       ->type_name("FILE")
       ->check(xpmarl::outputFile());

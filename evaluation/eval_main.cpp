@@ -104,15 +104,15 @@ int evaluate(int argc, char** argv) {
       ->check(modelSpec());
   app.add_option("--runs", protocol.runs, "runs per model, seeds 0..runs-1 (at least 3: the max and min are dropped)")
       ->type_name("N")
-      ->check(xpmarl::integerAtLeast(3));
+      ->transform(xpmarl::integerAtLeast(3));
   app.add_option("--scenario", protocol.scenario, "the testing scenario (a name or a scenario JSON file)")
       ->type_name("NAME|FILE");
   app.add_option("--agents", protocol.agents, "CAVs per run (density); default: the scenario's")
       ->type_name("N")
-      ->check(xpmarl::integerAtLeast(1));
+      ->transform(xpmarl::integerAtLeast(1));
   app.add_option("--background", protocol.background, "SUMO-driven vehicles kept on the net")
       ->type_name("N")
-      ->check(xpmarl::integerAtLeast(0));
+      ->transform(xpmarl::integerAtLeast(0));
   app.add_flag("--sample-actions", protocol.sample_actions,
                "learned models: sample actions and priority scores (seeded per run) instead of the mode");
   app.add_flag("--stale-respawn-observation", protocol.stale_respawn_observation,
@@ -121,7 +121,7 @@ int evaluate(int argc, char** argv) {
       ->type_name("DIR");
   app.add_option("--jobs", jobs, "runs in parallel, each worker a process with its own SUMO (default: the cores)")
       ->type_name("N")
-      ->check(xpmarl::integerAtLeast(1));
+      ->transform(xpmarl::integerAtLeast(1));
   app.add_option("--metrics-output", metrics_output, "the report as JSON, with every per-run value")
       ->type_name("FILE")
       ->check(xpmarl::outputFile());

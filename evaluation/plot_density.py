@@ -59,7 +59,7 @@ def main():
     fig.tight_layout()
     fig.savefig(a.out, dpi=120)
     counts = sorted({x for pts in lines.values() for x in pts})
-    print("| model | " + " | ".join(f"{n}" for n in counts) + f" | ({a.xlabel}; {a.metric}, median [95 % CI])")
+    print(f"| model ({a.metric} %, median [95 % CI]) \\ {a.xlabel} | " + " | ".join(f"{n}" for n in counts) + " |")
     print("|---" * (len(counts) + 1) + "|")
     for label, pts in lines.items():
         cells = [f"{pts[n][0]:.3f} [{pts[n][1]:.3f}, {pts[n][2]:.3f}]" if n in pts else "-" for n in counts]

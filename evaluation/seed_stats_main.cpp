@@ -91,8 +91,8 @@ int seedStats(int argc, char** argv) {
   xpmarl::configureApp(app);
   app.add_option("reports", reports, "xpmarl-eval reports")->type_name("REPORT.json")->required()->check(xpmarl::inputFile());
   app.add_option("--baseline", baseline, "the model the others are compared with")->type_name("NAME");
-  app.add_option("--replicates", boot.replicates, "bootstrap replicates")->type_name("N")->check(xpmarl::integerAtLeast(100));
-  app.add_option("--bootstrap-seed", boot.seed, "seed of the bootstrap")->type_name("N")->check(xpmarl::unsignedInteger());
+  app.add_option("--replicates", boot.replicates, "bootstrap replicates")->type_name("N")->transform(xpmarl::integerAtLeast(100));
+  app.add_option("--bootstrap-seed", boot.seed, "seed of the bootstrap")->type_name("N")->transform(xpmarl::unsignedInteger());
   app.add_option("--metrics-output", metrics_output, "the statistics as JSON")->type_name("FILE")->check(xpmarl::outputFile());
   app.add_option("--markdown", markdown, "the Markdown tables")->type_name("FILE")->check(xpmarl::outputFile());
   if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;

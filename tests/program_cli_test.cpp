@@ -28,9 +28,11 @@ std::string readFile(const fs::path& path) {
   return s.str();
 }
 
-// program: a binary of the build directory; args: passed through the shell as they are.
+// program: a binary of the build directory; args: passed through the shell as they are. The output files are
+// the running test's own (CTest runs the tests of this file side by side).
 ProgramRun run(const std::string& program, const std::string& args) {
-  const fs::path dir = fs::path(XPMARL_BINARY_DIR) / "test-tmp" / "program_cli";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(XPMARL_BINARY_DIR) / "test-tmp" / "program_cli" / test->name();
   fs::create_directories(dir);
   const fs::path out = dir / (program + ".out"), err = dir / (program + ".err");
   const std::string cmd = std::string(XPMARL_BINARY_DIR) + "/" + program + " " + args + " >'" + out.string() +

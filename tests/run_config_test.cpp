@@ -208,10 +208,12 @@ TEST(RunConfigTest, MissingValueAndFlagValues) {
 TEST(RunConfigTest, AgentsAndStepsMustBePositiveIntegers) {
   const NetDir d = netWithDefaultRoutes();
   for (const std::string opt : {"agents", "steps"}) {
-    for (const std::string bad : {"abc", "-1", "0", "3x", "1.5", "", "99999999999", "0x10", " 5"})
+    for (const std::string bad : {"abc", "-1", "0", "3x", "1.5", "99999999999", "0x10", " 5"})
       EXPECT_EQ(problemsOf({"--net", d.net, "--" + opt + "=" + bad}),
                 Lines{"--" + opt + ": expected an integer >= 1, got '" + bad + "'"})
           << opt << " " << bad;
+    // An empty value is CLI11's own one line: the value is missing.
+    EXPECT_EQ(problemsOf({"--net", d.net, "--" + opt + "="}), Lines{"--" + opt + ": 1 required N missing"}) << opt;
   }
   EXPECT_EQ(parseRunCommandLine({"--net", d.net, "--agents", "1", "--steps", "2147483647"}).config.steps, 2147483647);
   // Decimal, whatever CLI11 itself would make of a leading zero (octal).
@@ -296,7 +298,8 @@ TEST(RunConfigTest, RemoteServerRefusesOutputsItCannotMake) {
 
 TEST(RunConfigTest, EmptyCavTypeRejected) {
   const NetDir d = netWithDefaultRoutes();
-  EXPECT_EQ(problemsOf({"--net", d.net, "--cav-type="}), Lines{"--cav-type: must not be empty"});
+  // CLI11 refuses the empty value itself, in one line.
+  EXPECT_EQ(problemsOf({"--net", d.net, "--cav-type="}), Lines{"--cav-type: 1 required TYPE missing"});
 }
 
 // A scenario's vehicle type applies unless --cav-type is given, also when the given one is cpm_lab.

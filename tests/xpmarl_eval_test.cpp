@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 const std::string kProgram = XPMARL_BINARY_DIR "/xpmarl-eval";
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(XPMARL_BINARY_DIR) / "test-tmp" / "eval";
+  const fs::path dir = fs::path(XPMARL_BINARY_DIR) / "test-tmp" / "eval" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();  // tests run side by side
   fs::create_directories(dir);
   return dir / name;
 }

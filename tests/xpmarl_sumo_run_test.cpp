@@ -15,7 +15,8 @@ const std::string kProgram = XPMARL_BINARY_DIR "/xpmarl-sumo";
 const std::string kNet = XPMARL_SOURCE_DIR "/sumo_net/cpm.net.xml";
 
 std::string scratch(const std::string& name) {
-  std::filesystem::path dir = std::filesystem::path(XPMARL_BINARY_DIR) / "test-tmp" / "run";
+  std::filesystem::path dir = std::filesystem::path(XPMARL_BINARY_DIR) / "test-tmp" / "run" /
+                              ::testing::UnitTest::GetInstance()->current_test_info()->name();  // side by side
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

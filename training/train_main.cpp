@@ -44,16 +44,16 @@ int train(int argc, char** argv) {
   app.add_option("--threads", options.threads, "LibTorch threads (default: the config's torch_threads)")
       ->type_name("N")
       ->default_str("")
-      ->check(xpmarl::integerAtLeast(1));
+      ->transform(xpmarl::integerAtLeast(1));
   app.add_option("--stop-after", options.stop_after,
                  "stop once K iterations are done, with a checkpoint (the lr schedule keeps the config's horizon; "
                  "--resume continues); -1: run to the end")
       ->type_name("K")
-      ->check(xpmarl::integerAtLeast(-1));
+      ->transform(xpmarl::integerAtLeast(-1));
   app.add_option("--workers", options.workers,
                  "rollout worker processes (default: the number of cores); 0: collect in this process")
       ->type_name("N")
-      ->check(xpmarl::integerAtLeast(0));
+      ->transform(xpmarl::integerAtLeast(0));
   app.add_option("--listen", options.listen,
                  "the learner's address for workers (default 127.0.0.1:0, a free port); workers on other machines "
                  "run `xpmarl-train worker --learner A:P`")
@@ -63,7 +63,7 @@ int train(int argc, char** argv) {
                  "a worker that holds one fragment task longer than S seconds is dropped (a started one is killed "
                  "and restarted) and the task is collected again")
       ->type_name("S")
-      ->check(xpmarl::numberAbove(0));
+      ->transform(xpmarl::numberAbove(0));
   CLI::App* worker = app.add_subcommand("worker", "a rollout worker: collects fragments for a learner until it is done");
   worker->add_option("--learner", learner, "the learner's --listen address")
       ->type_name("HOST:PORT")
