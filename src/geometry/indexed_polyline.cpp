@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "geometry/segment_projection.h"
 
 namespace xpmarl {
 namespace {
@@ -56,17 +57,11 @@ ClosestPoint IndexedPolyline::closest(const Vec2& q) const {
   double best_t = 0.0, best_d2 = std::numeric_limits<double>::infinity();
   // The same arithmetic as Polyline::closest, segment by segment; equal distances go to the lower segment.
   auto consider = [&](std::size_t i) {
-    const double ax = p[i].x(), ay = p[i].y();
-    const double dx = p[i + 1].x() - ax, dy = p[i + 1].y() - ay;
-    const double px = q.x() - ax, py = q.y() - ay;
-    const double len2 = dx * dx + dy * dy;
-    const double t = len2 > 0.0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-    const double ex = px - t * dx, ey = py - t * dy;
-    const double d2 = ex * ex + ey * ey;
-    if (d2 < best_d2 || (d2 == best_d2 && i < best_i)) {
-      best_d2 = d2;
+    const SegmentProjection s = projectOntoSegment(p[i], p[i + 1], q);
+    if (s.distance2 < best_d2 || (s.distance2 == best_d2 && i < best_i)) {
+      best_d2 = s.distance2;
       best_i = i;
-      best_t = t;
+      best_t = s.t;
     }
   };
   const Vec2 r = q - origin_;

@@ -1,6 +1,7 @@
 #include "geometry/polyline.h"
 
 #include "core/error.h"
+#include "geometry/segment_projection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,17 +38,11 @@ ClosestPoint Polyline::closest(const Vec2& p) const {
   double best_t = 0.0, best_d2 = std::numeric_limits<double>::infinity();
   const std::size_t segments = points_.size() - 1;
   for (std::size_t i = 0; i < segments; ++i) {
-    const double ax = points_[i].x(), ay = points_[i].y();
-    const double dx = points_[i + 1].x() - ax, dy = points_[i + 1].y() - ay;
-    const double px = p.x() - ax, py = p.y() - ay;
-    const double len2 = dx * dx + dy * dy;
-    const double t = len2 > 0.0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-    const double ex = px - t * dx, ey = py - t * dy;
-    const double d2 = ex * ex + ey * ey;
-    if (d2 < best_d2) {  // strict: ties keep the lowest segment
-      best_d2 = d2;
+    const SegmentProjection s = projectOntoSegment(points_[i], points_[i + 1], p);
+    if (s.distance2 < best_d2) {  // strict: ties keep the lowest segment
+      best_d2 = s.distance2;
       best_i = i;
-      best_t = t;
+      best_t = s.t;
     }
   }
   const Vec2 q = points_[best_i] + best_t * (points_[best_i + 1] - points_[best_i]);
