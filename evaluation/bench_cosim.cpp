@@ -100,7 +100,8 @@ int benchmark(int argc, char** argv) {
   std::string dir = XPMARL_DEFAULT_NET_DIR, metrics_output;
   int steps = 6000;
   CLI::App app("Co-simulation throughput on the CPM network: CAVs under the rule-based controller on the "
-               "intersection and loop routes, and bare SUMO with 15 SUMO-driven vehicles.",
+               "intersection and loop routes, and bare SUMO with 15 SUMO-driven vehicles; with --scale-scenario, "
+               "also M1 CAVs plus SUMO vehicles on a generated network against bare SUMO with as many vehicles.",
                "xpmarl-bench-cosim");
   xpmarl::configureApp(app);
   app.add_option("--net-dir", dir, "directory of cpm.net.xml, its routes and cpm_vtypes.add.xml")
