@@ -8,7 +8,8 @@ A model given several CSVs (one per training seed) is drawn as the mean over see
 --reference reads a SigmaRL run's reward*_data.json ("episode_reward_mean_list", one value per iteration),
 drawn dashed. Curves are moving averages over --smooth iterations (1: raw). Needs Debian's python3-matplotlib.
 --table FILE also writes the raw rewards' windows as Markdown (means over iterations 0-59, 15-29, 100-149,
-100-249; median of the last 50), one column per seed and per reference: the numbers of docs/TRAINING-PARITY.md.
+100-249; median of the last 50), one column per seed, per model with several seeds the mean over its seeds, and
+one per reference: the numbers of docs/TRAINING-PARITY.md.
 """
 import argparse
 import csv
@@ -79,6 +80,8 @@ def main():
         n = min(len(r) for r, _ in seeds)
         if n == 0:
             fail(f"'{files}': no iterations")
+        if len(seeds) > 1:  # the seeds' mean curve (its window means are the means of the seeds' window means)
+            columns.append((f"{label} mean", [sum(r[i] for r, _ in seeds) / len(seeds) for i in range(n)]))
         rewards = [smooth(r[:n], a.smooth) for r, _ in seeds]
         colls = [smooth(c[:n], a.smooth) for _, c in seeds]
         it = list(range(n))
