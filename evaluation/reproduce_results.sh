@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Recomputes every number and figure of docs/RESULTS.md from the committed policies (models/seeds/*.pt):
-# the paper protocol on cpm_full at 15, 30 and 45 agents (32 runs each, deterministic actions), the
-# statistics over seeds (xpmarl-seed-stats) and the figures. With AUTHORS=DIR (the output of
+# the paper protocol on cpm_full at 15 agents (every model) and 30 and 45 agents (M1, M2), 32 runs each,
+# deterministic actions, the statistics over seeds (xpmarl-seed-stats) and the figures. With AUTHORS=DIR (the output of
 # training/import_sigmarl.py: DIR/m1.pt .. m5.pt, not committed), the authors' policies too.
 #   evaluation/reproduce_results.sh OUT_DIR            (about 10 min on 2 cores; 20 min with AUTHORS)
 set -euo pipefail
@@ -9,12 +9,17 @@ cd "$(dirname "$0")/.."
 out=${1:?usage: evaluation/reproduce_results.sh OUT_DIR}
 mkdir -p "$out"
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
+# Every seed of every model at 15 agents; the density points (30, 45 agents) for M1 and M2, as issue 9 asks.
 seeds=()
-for m in m1 m2 m3 m4 m5; do for f in models/seeds/${m}_s*.pt; do [[ -f $f ]] && seeds+=(--controller "$m:$f"); done; done
+for m in m1 m2 m3 m4 m5; do
+  for f in models/seeds/${m}_s*.pt; do [[ -f $f ]] && seeds+=("$m:$f"); done
+done
 points=()
 for n in 15 30 45; do
   extra=(--agents $n); [[ $n == 15 ]] && extra=(--controller rule)  # 15: cpm_full's own count
-  build/xpmarl-eval "${seeds[@]}" "${extra[@]}" --metrics-output "$out/ours_a$n.json" \
+  controllers=()
+  for s in "${seeds[@]}"; do [[ $n == 15 || $s == m1:* || $s == m2:* ]] && controllers+=(--controller "$s"); done
+  build/xpmarl-eval "${controllers[@]}" "${extra[@]}" --metrics-output "$out/ours_a$n.json" \
     --runs-output "$out/ours_a$n.csv" --markdown "$out/ours_a$n.md" --quiet
   build/xpmarl-seed-stats "$out/ours_a$n.json" --baseline m2 --metrics-output "$out/stats_ours_a$n.json" \
     --markdown "$out/stats_ours_a$n.md" > /dev/null
