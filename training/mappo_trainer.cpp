@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/seed.h"
+#include "env/observation.h"
 #include "rl/checkpoint.h"
 #include "rl/gae.h"
 #include "rl/networks.h"
@@ -20,7 +21,7 @@
 namespace xpmarl {
 namespace {
 
-constexpr int kPriorityWidth = 32;
+constexpr int kPriorityWidth = kObservationSize;  // the priority actor sees the base observation
 
 std::vector<at::Tensor> parametersOf(std::initializer_list<torch::nn::Module*> modules) {
   std::vector<at::Tensor> out;
@@ -123,7 +124,7 @@ struct MappoTrainer::Impl {
     decision_opt = std::make_unique<PpoOptimizer>(parametersOf({w.decision.get(), decision_critic.get()}), c.ppo);
     if (usesPriorityPolicy(c.variant())) {
       PpoConfig pc = c.ppo;
-      if (c.reference_shared_advantage) pc.decay_lr = false;
+      if (c.priority_lr_constant) pc.decay_lr = false;
       priority_opt = std::make_unique<PpoOptimizer>(parametersOf({w.priority.get(), priority_critic.get()}), pc);
     }
     generator = makeTorchGenerator(deriveSeed(c.seed, {0x7570646174ULL}));
@@ -155,15 +156,24 @@ struct MappoTrainer::Impl {
   }
 
   // GAE for one stage. obs [F, L, n, W]; boot_obs [B, n, W] at the truncated steps in (fragment, step) order.
+  // zero_slots: the next-state values are taken with the action slots (the columns after the base
+  // observation) zeroed, as the reference's GAE reads them from the env's next observation.
   std::pair<at::Tensor, at::Tensor> gae(CentralCritic& critic, const at::Tensor& obs, const at::Tensor& boot_obs,
                                         const std::vector<Fragment>& batch, const at::Tensor& rewards,
-                                        const at::Tensor& terminated, const at::Tensor& truncated) {
+                                        const at::Tensor& terminated, const at::Tensor& truncated, bool zero_slots) {
     torch::NoGradGuard no_grad;
+    const bool has_slots = zero_slots && obs.size(-1) > kObservationSize;
+    auto withoutSlots = [&](const at::Tensor& o) {
+      at::Tensor z = o.clone();
+      z.narrow(-1, kObservationSize, o.size(-1) - kObservationSize).zero_();
+      return z;
+    };
     const at::Tensor values = critic->forward(obs);  // [F, L, n]
+    const at::Tensor next_source = has_slots ? critic->forward(withoutSlots(obs)) : values;
     at::Tensor next = at::zeros_like(values);
-    next.narrow(1, 0, values.size(1) - 1).copy_(values.narrow(1, 1, values.size(1) - 1));
+    next.narrow(1, 0, values.size(1) - 1).copy_(next_source.narrow(1, 1, values.size(1) - 1));
     if (boot_obs.numel() > 0) {
-      const at::Tensor boot = critic->forward(boot_obs);  // [B, n]
+      const at::Tensor boot = critic->forward(has_slots ? withoutSlots(boot_obs) : boot_obs);  // [B, n]
       int64_t b = 0;
       for (std::size_t fi = 0; fi < batch.size(); ++fi)
         for (int t : batch[fi].bootstrap_steps) next[static_cast<int64_t>(fi)][t].copy_(boot[b++]);
@@ -244,9 +254,9 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
   const int64_t N = F * L;
 
   auto prepare = [&](ActorNet& actor, CentralCritic& critic, const ActionBox& box, at::Tensor obs, at::Tensor z,
-                     at::Tensor boot) {
+                     at::Tensor boot, bool zero_slots) {
     StageData d;
-    auto [adv, vt] = m.gae(critic, obs, boot, batch, rewards, terminated, truncated);
+    auto [adv, vt] = m.gae(critic, obs, boot, batch, rewards, terminated, truncated, zero_slots);
     torch::NoGradGuard no_grad;
     const NormalParams p = actor->forward(obs);
     const TanhNormal dist(p.loc, p.scale, box);
@@ -270,14 +280,15 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
       [&] {
         dec = prepare(w.decision, m.decision_critic, w.decision_box, stack(batch, &Fragment::decision_obs, {F, L, n, W}),
                       stack(batch, &Fragment::decision_z, {F, L, n, 2}),
-                      stack(batch, &Fragment::bootstrap_decision_obs, {boots, n, W}));
+                      stack(batch, &Fragment::bootstrap_decision_obs, {boots, n, W}),
+                      m.config.decision_next_value_zero_slots);
       },
       [&] {
         if (!prio) return;
         pri = prepare(w.priority, m.priority_critic, w.priority_box,
                       stack(batch, &Fragment::priority_obs, {F, L, n, kPriorityWidth}),
                       stack(batch, &Fragment::priority_z, {F, L, n, 1}),
-                      stack(batch, &Fragment::bootstrap_priority_obs, {boots, n, kPriorityWidth}));
+                      stack(batch, &Fragment::bootstrap_priority_obs, {boots, n, kPriorityWidth}), false);
       });
   if (prio && m.config.reference_shared_advantage) {
     dec.advantages = pri.advantages;

@@ -4,9 +4,12 @@
 //
 // Stages: the decision stage always; the priority stage for M1/M5. Per minibatch the decision loss steps
 // first, then the priority loss on the same minibatch (SPEC §7.3). Advantages: each stage's GAE with its
-// own critic (default); with reference_shared_advantage both actors use the priority critic's advantage,
-// the decision critic regresses on the priority critic's value targets, and the priority lr is not decayed
-// (the reference's behaviour). Without a priority stage the switch only changes nothing.
+// own critic (default); with reference_shared_advantage both actors use the priority critic's advantage and
+// the decision critic regresses on the priority critic's value targets (the reference's behaviour; without a
+// priority stage the switch changes nothing). priority_lr_constant keeps the priority lr at lr_start;
+// decision_next_value_zero_slots takes the decision critic's next-state values with the action slots zeroed
+// (the reference's GAE reads them from the env's next observation), which matters wherever the decision
+// advantage is used.
 // GAE runs once per iteration before the epochs with the weights that collected the batch; the old
 // log-probabilities are evaluated then too, from the stored latents (exact, no atanh round trip).
 // Threads: with two stages and threads >= 2 the stages run side by side, each on its own thread with

@@ -21,6 +21,8 @@ const std::set<std::string> kKeys = {"model",
                                      "frames_per_iteration",
                                      "fragment_steps",
                                      "reference_shared_advantage",
+                                     "priority_lr_constant",
+                                     "decision_next_value_zero_slots",
                                      "bootstrap_time_limit",
                                      "checkpoint_every",
                                      "torch_threads",
@@ -86,6 +88,7 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
   readString(j, where, "training_mode", c.training_mode, bad);
   if (c.training_mode == "reference") {
     c.reference_shared_advantage = true;
+    c.priority_lr_constant = true;
     c.bootstrap_time_limit = false;
     c.logprob_from_action = true;
     c.stale_respawn_observation = true;
@@ -94,6 +97,8 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
     bad.push_back(key(where, "training_mode") + " must be 'reference' or 'clean' (got '" + c.training_mode + "')");
   }
   readBool(j, where, "reference_shared_advantage", c.reference_shared_advantage, bad);
+  readBool(j, where, "priority_lr_constant", c.priority_lr_constant, bad);
+  readBool(j, where, "decision_next_value_zero_slots", c.decision_next_value_zero_slots, bad);
   readBool(j, where, "bootstrap_time_limit", c.bootstrap_time_limit, bad);
   readBool(j, where, "logprob_from_action", c.logprob_from_action, bad);
   readBool(j, where, "stale_respawn_observation", c.stale_respawn_observation, bad);
@@ -149,6 +154,8 @@ nlohmann::json toJson(const TrainConfig& c) {
           {"training_mode", c.training_mode},
           {"initial_policy", c.initial_policy},
           {"reference_shared_advantage", c.reference_shared_advantage},
+          {"priority_lr_constant", c.priority_lr_constant},
+          {"decision_next_value_zero_slots", c.decision_next_value_zero_slots},
           {"logprob_from_action", c.logprob_from_action},
           {"stale_respawn_observation", c.stale_respawn_observation},
           {"steering_log_across_spawns", c.steering_log_across_spawns},

@@ -24,11 +24,17 @@ struct TrainConfig {
   int frames_per_iteration = 4096;             // env-steps per iteration (each carries all agents)
   int fragment_steps = 128;                    // env-steps per fragment (SPEC §7.2: 32 envs x 128)
   // "reference": follow SigmaRL 1.2.0 / TorchRL 0.2.1 wherever the parity audit found a difference
-  // (docs/TRAINING-PARITY.md); "clean": our own choices. The mode sets the five switches below; a switch given
+  // (docs/TRAINING-PARITY.md); "clean": our own choices. The mode sets six of the switches below; a switch given
   // in the file overrides it (for ablations).
   std::string training_mode = "clean";
-  bool reference_shared_advantage = false;     // both actors on the priority critic's advantage, constant
-                                               // priority lr (SPEC §7.3); reference: true
+  bool reference_shared_advantage = false;     // both actors on the priority critic's advantage (SPEC §7.3);
+                                               // reference: true
+  bool priority_lr_constant = false;           // the priority stage keeps lr_start (only the decision
+                                               // optimiser is decayed); reference: true
+  bool decision_next_value_zero_slots = false; // the decision critic's next-state values see the action slots
+                                               // as the env wrote them (zeros), its current values the filled
+                                               // ones, as the reference's GAE for M1/M5 without the shared
+                                               // advantage (an ablation; not set by a mode)
   bool bootstrap_time_limit = true;            // time-limit ends bootstrap V(s_T); reference: false (terminated)
   bool logprob_from_action = false;            // log-probs at atanh(clamp(stored action)) as TorchRL's
                                                // TanhNormal computes them; clean: at the stored latent

@@ -31,6 +31,8 @@ TEST(TrainConfig, DefaultsAreThePapersSetupInTheCleanMode) {
   EXPECT_EQ(c.ppo.epochs, 60);
   EXPECT_EQ(c.ppo.minibatch, 512);
   EXPECT_FALSE(c.reference_shared_advantage);
+  EXPECT_FALSE(c.priority_lr_constant);
+  EXPECT_FALSE(c.decision_next_value_zero_slots);
   EXPECT_TRUE(c.bootstrap_time_limit);
   EXPECT_FALSE(c.logprob_from_action);
 }
@@ -38,6 +40,8 @@ TEST(TrainConfig, DefaultsAreThePapersSetupInTheCleanMode) {
 TEST(TrainConfig, TheReferenceModeSetsItsSwitchesAndAKeyOverridesOne) {
   const TrainConfig r = parse(R"({"training_mode": "reference"})");
   EXPECT_TRUE(r.reference_shared_advantage);
+  EXPECT_TRUE(r.priority_lr_constant);
+  EXPECT_FALSE(r.decision_next_value_zero_slots);  // an ablation switch (docs/TRAINING-PARITY.md row 29)
   EXPECT_FALSE(r.bootstrap_time_limit);
   EXPECT_TRUE(r.logprob_from_action);
   EXPECT_TRUE(r.stale_respawn_observation);
@@ -45,6 +49,10 @@ TEST(TrainConfig, TheReferenceModeSetsItsSwitchesAndAKeyOverridesOne) {
   const TrainConfig o = parse(R"({"training_mode": "reference", "bootstrap_time_limit": true})");
   EXPECT_TRUE(o.bootstrap_time_limit);
   EXPECT_TRUE(o.reference_shared_advantage);
+  // The shared advantage and the constant priority lr are separate switches.
+  const TrainConfig a = parse(R"({"training_mode": "reference", "reference_shared_advantage": false})");
+  EXPECT_FALSE(a.reference_shared_advantage);
+  EXPECT_TRUE(a.priority_lr_constant);
 }
 
 TEST(TrainConfig, ResolvedConfigRoundTrips) {

@@ -119,3 +119,30 @@ TEST(TrainConfig, ProblemsNameTheFileAndEveryKey) {
 }
 
 }  // namespace
+
+// decision_next_value_zero_slots changes the decision advantage only: M3 (its own decision critic, action
+// slots filled by opponent modelling) learns differently with it; M1 with the shared advantage discards the
+// decision critic's GAE, so its weights stay bit-identical.
+TEST(TrainSwitches, ZeroSlotNextValuesMatterOnlyWhereTheDecisionAdvantageIsUsed) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path base = freshDir("zero_slots");
+  auto weights = [&](const std::string& model, bool zero_slots) {
+    const std::string name = model + (zero_slots ? "_zero" : "_filled");
+    const fs::path cfg = writeConfig(base / (name + "_cfg"),
+                                     R"({"model": ")" + model + R"(", "seed": 3, "training_mode": "reference",
+      "decision_next_value_zero_slots": )" + (zero_slots ? "true" : "false") +
+                                         R"(, "frames_per_iteration": 256, "fragment_steps": 128, "torch_threads": 1,
+      "checkpoint_every": 100, "ppo": {"iterations": 2, "epochs": 2, "minibatch": 128}})");
+    const fs::path out = base / name;
+    EXPECT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + out.string(), base / (name + ".log")), 0)
+        << read(base / (name + ".log"));
+    return read(out / "final_policy.pt");
+  };
+  const std::string m3_zero = weights("m3", true), m3_filled = weights("m3", false);
+  ASSERT_FALSE(m3_zero.empty());
+  EXPECT_FALSE(m3_zero == m3_filled) << "M3's decision advantage ignored the switch";
+  const std::string m1_zero = weights("m1", true), m1_filled = weights("m1", false);
+  ASSERT_FALSE(m1_zero.empty());
+  EXPECT_TRUE(m1_zero == m1_filled) << "M1's shared advantage depended on the decision critic";
+  if (!HasFailure()) fs::remove_all(base);
+}
