@@ -81,15 +81,18 @@ RelativeChange relativeChange(const std::vector<std::vector<double>>& model,
   check(baseline, "relativeChange");
   RelativeChange r;
   const double m = seedValue(model), b = seedValue(baseline);
-  r.value = b != 0 ? m / b - 1 : 0;
+  r.defined = b != 0;
+  if (r.defined) r.value = m / b - 1;
   std::mt19937_64 rng(def.seed ^ 0x72656c61ULL);
   std::vector<double> boot;
   boot.reserve(static_cast<std::size_t>(def.replicates));
   for (int k = 0; k < def.replicates; ++k) {
     const double mk = resampledValue(model, rng), bk = resampledValue(baseline, rng);
-    if (bk != 0) boot.push_back(mk / bk - 1);
+    if (bk == 0) return r;  // the interval is unbounded
+    boot.push_back(mk / bk - 1);
   }
-  if (!boot.empty()) r.ci95 = percentile95(std::move(boot));
+  r.ci_defined = true;
+  r.ci95 = percentile95(std::move(boot));
   return r;
 }
 

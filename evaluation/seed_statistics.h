@@ -40,9 +40,13 @@ struct BootstrapDef {
 // runs_per_seed: one vector of run values per seed (at least one seed, each with at least one run).
 SeedSummary summarizeSeeds(const std::vector<std::vector<double>>& runs_per_seed, const BootstrapDef& def = {});
 
+// A ratio over a baseline of 0 is unbounded: the change is undefined when the baseline's value is 0, and its
+// interval when any resample of the baseline is 0 (dropping those resamples would bias it).
 struct RelativeChange {
-  double value = 0;  // model / baseline - 1 (the medians over seeds)
-  Interval ci95;
+  bool defined = false;     // the baseline's value is not 0
+  double value = 0;         // model / baseline - 1 (the medians over seeds), when defined
+  bool ci_defined = false;  // no resample of the baseline was 0
+  Interval ci95;            // when ci_defined
 };
 RelativeChange relativeChange(const std::vector<std::vector<double>>& model,
                               const std::vector<std::vector<double>>& baseline, const BootstrapDef& def = {});

@@ -126,11 +126,15 @@ int seedStats(int argc, char** argv) {
         std::vector<double> base_values;
         for (const auto& r : base_runs) base_values.push_back(xpmarl::trimmedMedian(r));
         const xpmarl::PermutationTest t = xpmarl::permutationTestLess(s.seed_values, base_values);
-        m["relative_to_baseline"] = {{"value", c.value}, {"ci95", {c.ci95.low, c.ci95.high}}};
+        m["relative_to_baseline"] = {
+            {"value", c.defined ? nlohmann::json(c.value) : nlohmann::json()},
+            {"ci95", c.ci_defined ? nlohmann::json{c.ci95.low, c.ci95.high} : nlohmann::json()}};
         m["permutation_test_less"] = {{"observed_mean_difference", t.observed}, {"p_value", t.p_value},
                                       {"permutations", t.permutations}};
-        rel = fmt(100 * c.value, "%+.0f %%") + " [" + fmt(100 * c.ci95.low, "%+.0f") + ", " +
-              fmt(100 * c.ci95.high, "%+.0f") + "]";
+        // A change over a baseline of 0 is undefined (JSON null): "n/a".
+        rel = (c.defined ? fmt(100 * c.value, "%+.0f %%") : std::string("n/a")) + " [" +
+              (c.ci_defined ? fmt(100 * c.ci95.low, "%+.0f") + ", " + fmt(100 * c.ci95.high, "%+.0f") : std::string("n/a")) +
+              "]";
         p = fmt(t.p_value, "%.3f") + " (" + std::to_string(t.permutations) + ")";
       }
       entry[k] = m;

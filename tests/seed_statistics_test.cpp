@@ -43,6 +43,21 @@ TEST(SeedStatistics, RelativeChangeAgainstABaseline) {
   EXPECT_LE(r.ci95.low, r.value);
   EXPECT_GE(r.ci95.high, r.value);
   EXPECT_LT(r.ci95.high, 0.0);  // every resample of the model lies below every resample of the baseline
+  EXPECT_TRUE(r.defined);
+  EXPECT_TRUE(r.ci_defined);
+}
+
+TEST(SeedStatistics, AChangeOverABaselineOfZeroIsUndefined) {
+  const std::vector<std::vector<double>> model{{0.1, 0.1, 0.1}, {0.2, 0.2, 0.2}};
+  // Median over seeds 0: no change is defined, nor its interval.
+  const RelativeChange zero = relativeChange(model, {{0, 0, 0}, {0, 0, 0}, {0.5, 0.5, 0.5}}, {2000, 3});
+  EXPECT_FALSE(zero.defined);
+  EXPECT_FALSE(zero.ci_defined);
+  // Median 0.5, but resamples drawing the zero seed twice have median 0: the value is defined, the interval not.
+  const RelativeChange some = relativeChange(model, {{0, 0, 0}, {0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}}, {2000, 3});
+  EXPECT_TRUE(some.defined);
+  EXPECT_DOUBLE_EQ(some.value, 0.15 / 0.5 - 1);
+  EXPECT_FALSE(some.ci_defined);
 }
 
 TEST(SeedStatistics, ExactPermutationTest) {
