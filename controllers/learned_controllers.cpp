@@ -43,12 +43,14 @@ LearnedController::LearnedController(const LearnedControllerDef& def, std::share
   p.variant = def.variant;
   p.level_batched = def.level_batched;
   p.noise.reference_layout_quirk = def.noise_reference_layout;
+  p.zero_slots = def.zero_slots;
   pipeline_ = std::make_unique<DecisionPipeline>(p, *decision_, priority_.get(), def.seed);
 }
 
 std::string LearnedController::name() const {
   std::string n = modelVariantName(def_.variant);
   if (def_.sample_actions) n += ", sampled actions";
+  if (def_.zero_slots) n += ", action slots held at zero (ablation)";
   if (def_.policy == "random") return n + " with randomly initialised, untrained networks (not a trained policy)";
   return n + " (policy " + def_.policy + ")";
 }

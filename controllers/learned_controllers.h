@@ -20,6 +20,7 @@ struct LearnedControllerDef {
   bool level_batched = true;      // false: one policy pass per agent in rank order (same actions)
   bool noise_reference_layout = false;  // M5: reproduce the reference's noise layout and placeholder noise
   bool sample_actions = false;    // draw actions and priority scores from the policies (seeded) instead of the mode
+  bool zero_slots = false;        // an ablation: the decision actor's action slots held at zero (not M2)
 };
 
 // Loads a policy file for `variant` and checks that it fits (checkPolicyFits). Throws Error naming the file.

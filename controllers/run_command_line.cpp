@@ -104,6 +104,9 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
                "the reference's step order: a re-spawned agent acts once on its pre-reset observation");
   app.add_flag("--noise-reference-layout", c.noise_reference_layout,
                "M5: the reference code's noise layout, with noise on the zero placeholders");
+  app.add_flag("--zero-slots", c.zero_slots,
+               "m1, m3..m5 (an ablation): the decision actor's 4 action slots held at zero, so it cannot see "
+               "propagated actions; priorities and rank are still computed");
   app.add_option("--obs-output", c.obs_output, "per-step observations of every agent as JSON lines")
       ->type_name("FILE");
   app.add_option("--events-output", c.events_output,

@@ -22,6 +22,7 @@ std::unique_ptr<xpmarl::Controller> makeController(const xpmarl::RunConfig& conf
   def.level_batched = !config.sequential;
   def.sample_actions = config.sample_actions;
   def.noise_reference_layout = config.noise_reference_layout;
+  def.zero_slots = config.zero_slots;
   return std::make_unique<xpmarl::LearnedController>(def);
 }
 

@@ -117,6 +117,9 @@ int evaluate(int argc, char** argv) {
                "learned models: sample actions and priority scores (seeded per run) instead of the mode");
   app.add_flag("--stale-respawn-observation", protocol.stale_respawn_observation,
                "the reference's step order (SPEC §9.2) for every model");
+  app.add_flag("--zero-slots", protocol.zero_slots,
+               "an ablation: the decision actor of every model with action slots (m1, m3..m5) sees them held at "
+               "zero, so it cannot use propagated actions (rule and m2 run as usual; the table marks the ablated)");
   app.add_option("--models-dir", models_dir, "where NAME.pt is looked up for a model without POLICY")
       ->type_name("DIR");
   app.add_option("--jobs", jobs, "runs in parallel, each worker a process with its own SUMO (default: the cores)")

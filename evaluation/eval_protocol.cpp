@@ -5,10 +5,12 @@
 #include <map>
 
 #include "core/error.h"
+#include "env/observation.h"
 #include "io/paths.h"
 #include "learned_controllers.h"
 #include "rule_based_controller.h"
 #include "run_session.h"
+#include "xp/model_variant.h"
 
 namespace xpmarl {
 namespace {
@@ -20,6 +22,11 @@ const std::vector<std::string>& statKeys() {
                                              "centerline_deviation",       "collision_rate_agent_vehicle",
                                              "centerline_deviation_reference"};
   return keys;
+}
+
+// The learned models whose decision actor reads action slots (36 values): the ones --zero-slots ablates.
+bool hasActionSlots(const std::string& controller) {
+  return controller != "rule" && decisionObservationSize(parseModelVariant(controller)) > kObservationSize;
 }
 
 // SPEC §6.2: drop the single max and min, then the median of the rest.
@@ -64,6 +71,7 @@ nlohmann::json toJson(const EvalProtocol& p) {
           {"background", p.background},
           {"sample_actions", p.sample_actions},
           {"stale_respawn_observation", p.stale_respawn_observation},
+          {"zero_slots", p.zero_slots},
           {"models", models}};
 }
 
@@ -76,6 +84,7 @@ EvalProtocol evalProtocolFromJson(const nlohmann::json& j) {
     p.background = j.at("background").get<int>();
     p.sample_actions = j.at("sample_actions").get<bool>();
     p.stale_respawn_observation = j.at("stale_respawn_observation").get<bool>();
+    p.zero_slots = j.at("zero_slots").get<bool>();
     for (const auto& m : j.at("models"))
       p.models.push_back({m.at("label").get<std::string>(), m.at("controller").get<std::string>(),
                           m.at("policy").get<std::string>()});
@@ -114,6 +123,7 @@ RunConfig runConfigFor(const EvalProtocol& p, const EvalModel& m, std::uint64_t 
   c.policy = m.policy;
   c.sample_actions = p.sample_actions && m.controller != "rule";
   c.stale_respawn_observation = p.stale_respawn_observation;
+  c.zero_slots = p.zero_slots && hasActionSlots(m.controller);
   c.progress = false;
   return c;
 }
@@ -155,6 +165,7 @@ nlohmann::json EvalRunner::run(int model, std::uint64_t seed) const {
     def.policy = m.policy;
     def.seed = seed;
     def.sample_actions = protocol_.sample_actions;
+    def.zero_slots = protocol_.zero_slots && hasActionSlots(m.controller);
     const auto& weights = policies_[static_cast<std::size_t>(model)];
     controller = weights ? std::make_unique<LearnedController>(def, weights) : std::make_unique<LearnedController>(def);
   }
@@ -168,6 +179,7 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
                         {"background", p.background},
                         {"sample_actions", p.sample_actions},
                         {"stale_respawn_observation", p.stale_respawn_observation},
+                        {"zero_slots", p.zero_slots},
                         {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
                         {"models", nlohmann::json::array()}};
   for (std::size_t mi = 0; mi < p.models.size(); ++mi) {
@@ -183,6 +195,7 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
       for (std::size_t k = 0; k < statKeys().size(); ++k) values[k].push_back(r.at(statKeys()[k]).get<double>());
     }
     nlohmann::json entry{{"model", p.models[mi].label},
+                         {"slots_zeroed", p.zero_slots && hasActionSlots(p.models[mi].controller)},
                          {"controller", runs.front().at("controller")},
                          {"learned_policy", runs.front().at("learned_policy")},
                          {"runs", per_run}};
@@ -203,8 +216,10 @@ std::string evalMarkdown(const nlohmann::json& report) {
   for (const auto& e : report.at("models")) {
     auto median = [&](const char* key) { return e.at(key).at("median").get<double>(); };
     char row[1024];
-    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %s |\n",
-                  e.at("model").get<std::string>().c_str(), median("collision_rate_agent_agent"),
+    const std::string label =
+        e.at("model").get<std::string>() + (e.value("slots_zeroed", false) ? " (action slots held at 0)" : "");
+    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %s |\n", label.c_str(),
+                  median("collision_rate_agent_agent"),
                   median("collision_rate_agent_lane"), median("collision_rate_total"),
                   median("relative_average_speed"), median("centerline_deviation"),
                   median("centerline_deviation_reference"), e.at("learned_policy").get<bool>() ? "yes" : "no");

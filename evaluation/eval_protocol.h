@@ -31,6 +31,7 @@ struct EvalProtocol {
   int background = 0;
   bool sample_actions = false;             // learned models: sampled actions, seeded per run
   bool stale_respawn_observation = false;  // the reference's step order (SPEC §9.2), for every model
+  bool zero_slots = false;  // an ablation for the models with action slots (m1, m3..m5): slots held at zero
   std::vector<EvalModel> models;
 };
 nlohmann::json toJson(const EvalProtocol& protocol);
@@ -59,7 +60,7 @@ class EvalRunner {
 };
 
 // The report of a finished evaluation. results[m][seed]: the run metrics JSON of model m's run `seed`.
-// {"scenario", "runs", "agents", "background", "sample_actions", "stale_respawn_observation", "protocol",
+// {"scenario", "runs", "agents", "background", "sample_actions", "stale_respawn_observation", "zero_slots", "protocol",
 //  "models": [{"model", "controller", "learned_policy", "runs": [{"seed", runValueKeys()...}],
 //              <metric>: {"median", "mean"}}]}
 nlohmann::json evalReport(const EvalProtocol& protocol, const std::vector<std::vector<nlohmann::json>>& results);

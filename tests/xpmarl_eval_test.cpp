@@ -133,6 +133,21 @@ TEST(XpmarlEval, ControllerNamesAreXpmarlSumos) {
   EXPECT_EQ(j["models"][0]["learned_policy"], true);
 }
 
+// --zero-slots ablates the models with action slots (m1 here) and leaves the others as they are, saying so.
+TEST(XpmarlEval, ZeroSlotsAblatesTheModelsWithSlotsAndMarksThem) {
+  const fs::path out = scratch("zero.json"), md = scratch("zero.md");
+  ASSERT_EQ(run("--controller m1 --controller rule --zero-slots --runs 3 --scenario cpm_intersection --jobs 1"
+                " --metrics-output " + out.string() + " --markdown " + md.string()),
+            0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["zero_slots"], true);
+  EXPECT_EQ(j["models"][0]["slots_zeroed"], true);
+  EXPECT_NE(j["models"][0]["controller"].get<std::string>().find("action slots held at zero"), std::string::npos)
+      << j["models"][0]["controller"];
+  EXPECT_EQ(j["models"][1]["slots_zeroed"], false);
+  EXPECT_NE(slurp(md).find("| m1 (action slots held at 0) |"), std::string::npos) << slurp(md);
+}
+
 TEST(XpmarlEval, BadArgumentsExitWithTwo) {
   EXPECT_EQ(run("--runs 3"), 2);                        // no model
   EXPECT_EQ(run("--controller m4 --runs 3"), 2);        // no shipped policy for M4 yet

@@ -110,6 +110,17 @@ TEST(XpmarlSumoCliTest, UnknownOptionPrintsExactlyTheProblem) {
   EXPECT_EQ(r.out, "");
 }
 
+TEST(XpmarlSumoCliTest, ZeroSlotsNeedsAModelWithSlots) {
+  const std::string dir = testDir();
+  for (const char* controller : {"rule", "m2"}) {
+    const ProgramRun r = run(dir, {"--scenario", "cpm_intersection", "--controller", controller, "--zero-slots"});
+    EXPECT_EQ(r.exit_code, 2) << controller;
+    ASSERT_EQ(r.err_lines.size(), 1u) << r.err;
+    EXPECT_EQ(r.err_lines[0], kPrefix + "--zero-slots: " + controller + " has no action slots (m1, m3, m4, m5 have)")
+        << r.err;
+  }
+}
+
 TEST(XpmarlSumoCliTest, ABadValueIsOneLineAndTheFileChecksAllReported) {
   const std::string dir = testDir();
   const std::string routes = writeFile(dir + "/a.rou.xml", "<routes/>\n");

@@ -1,10 +1,12 @@
 # xpmarl-train and its pieces. Three LibTorch translation units (fragment_collector, mappo_trainer and the
 # rl library); the loop, config and CLI are torch-free.
 add_library(xpmarl_training STATIC
-  train_config.cpp fragment_collector.cpp mappo_trainer.cpp train_run.cpp rollout_protocol.cpp rollout_server.cpp)
+  train_config.cpp scenario_mixture.cpp scenario_pool.cpp fragment_collector.cpp mappo_trainer.cpp train_run.cpp
+  rollout_protocol.cpp rollout_server.cpp)
 target_include_directories(xpmarl_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(xpmarl_training PUBLIC xpmarl xpmarl_rl)
-target_compile_definitions(xpmarl_training PRIVATE XPMARL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sumo_net/scenarios")
+target_compile_definitions(xpmarl_training PRIVATE XPMARL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sumo_net/scenarios"
+  XPMARL_GENERATE="${CMAKE_BINARY_DIR}/xpmarl-generate")
 
 add_executable(xpmarl-train train_main.cpp)
 target_link_libraries(xpmarl-train PRIVATE xpmarl_training)

@@ -6,6 +6,8 @@
 //   decision_z   [steps, agents, 2]               the pre-tanh latent of the sampled action
 //   priority_obs [steps, agents, 32]              M1/M5 only: the priority actor's input
 //   priority_z   [steps, agents]                  M1/M5 only: the pre-tanh latent of the sampled score
+//   decision_logp, priority_logp [steps, agents]  the log-probabilities of those latents as the rollout's
+//                                                  policy computed them (diagnostic: the PPO ratio's start)
 //   rewards      [steps, agents]                  per-agent env rewards (SPEC §5; not shared)
 // Per step: terminated (no future: a collision ends the episode, or any end when time limits are
 // treated as terminal) and truncated (bootstrap on V of the observation after the step: a time limit, or the
@@ -20,14 +22,18 @@ struct EpisodeStat {
   bool collided = false;         // ended by a collision (A-A, A-L or with a background vehicle)
   int length = 0;                // env-steps
   bool played_on = false;        // ran past the fragment's end (those steps are not in the fragment)
+  // Which kinds of collision ended it (several may coincide): agent-agent, agent-lane, agent-vehicle.
+  bool agent_agent = false, agent_lane = false, agent_vehicle = false;
 };
 
 struct Fragment {
   std::uint64_t policy_version = 0;
   int iteration = 0, index = 0;
+  int scenario = 0, background = 0;  // the mixture member it ran and its SUMO-driven vehicles (scenario_mixture.h)
   int steps = 0, agents = 0, decision_width = 0;
   bool has_priority = false;
   std::vector<float> decision_obs, decision_z, priority_obs, priority_z, rewards;
+  std::vector<float> decision_logp, priority_logp;
   std::vector<std::uint8_t> terminated, truncated;
   std::vector<int> bootstrap_steps;                       // steps with truncated = 1
   std::vector<float> bootstrap_decision_obs, bootstrap_priority_obs;  // [bootstraps, agents, width]

@@ -3,6 +3,7 @@
 #include "core/seed.h"
 #include "env/xp_env.h"
 #include "rl/torch_policy.h"
+#include "scenario_mixture.h"
 #include "xp/decision_pipeline.h"
 
 namespace xpmarl {
@@ -35,42 +36,53 @@ std::uint64_t fragmentSeed(std::uint64_t run_seed, int iteration, int index) {
   return deriveSeed(run_seed, {static_cast<std::uint64_t>(iteration), static_cast<std::uint64_t>(index)});
 }
 
-EnvDef trainingEnvDef(const TrainConfig& config) {
-  EnvDef def;
-  def.scenario = loadScenario(config.scenario, XPMARL_SCENARIO_DIR);
-  def.stale_respawn_observation = config.stale_respawn_observation;
-  def.steering_log_across_spawns = config.steering_log_across_spawns;
-  return def;
-}
-
 struct FragmentCollector::Impl {
   TrainConfig config;
-  XpEnv env;
-  Impl(const TrainConfig& c, const EnvDef& d) : config(c), env(d) {}
+  std::vector<EnvDef> members;
+  std::unique_ptr<XpEnv> env;
+  int member = -1, background = 0;  // what env runs
+
+  Impl(const TrainConfig& c) : config(c), members(trainingEnvDefs(c)) { use({0, 0}, 0); }
+
+  // One SUMO per process: the old environment is closed before the next one starts.
+  XpEnv& use(const ScenarioDraw& d, std::uint64_t seed) {
+    if (env && d.member == member && d.background == 0 && background == 0) return *env;
+    env.reset();
+    EnvDef def = members[static_cast<std::size_t>(d.member)];
+    def.cosim.background_vehicles = d.background;
+    def.cosim.seed = seed;
+    env = std::make_unique<XpEnv>(def);
+    member = d.member;
+    background = d.background;
+    return *env;
+  }
 };
 
-FragmentCollector::FragmentCollector(const TrainConfig& config, const EnvDef& env)
-    : impl_(std::make_unique<Impl>(config, env)) {}
+FragmentCollector::FragmentCollector(const TrainConfig& config) : impl_(std::make_unique<Impl>(config)) {}
 FragmentCollector::~FragmentCollector() = default;
 
-std::string FragmentCollector::sumoVersion() const { return impl_->env.sim().sumo().version(); }
-int FragmentCollector::agentCount() const { return impl_->env.agentCount(); }
+std::string FragmentCollector::sumoVersion() const { return impl_->env->sim().sumo().version(); }
+int FragmentCollector::agentCount() const { return impl_->env->agentCount(); }
 
 Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index) {
   Impl& m = *impl_;
   const TrainConfig& cfg = m.config;
   const std::uint64_t seed = fragmentSeed(cfg.seed, iteration, index);
+  const ScenarioDraw draw = drawScenario(cfg, iteration, index);
+  XpEnv& env = m.use(draw, seed);
   DecisionPipelineDef def;
   def.variant = cfg.variant();
   def.noise.reference_layout_quirk = cfg.noise_reference_layout;
   Sampler act(policies, def, seed), bootstrap(policies, def, deriveSeed(seed, {kBootstrapStream}));
   const bool prio = usesPriorityPolicy(def.variant);
 
-  const int n = m.env.agentCount();
+  const int n = env.agentCount();
   Fragment f;
   f.policy_version = policy_version;
   f.iteration = iteration;
   f.index = index;
+  f.scenario = draw.member;
+  f.background = draw.background;
   f.steps = cfg.fragment_steps;
   f.agents = n;
   f.decision_width = decisionObservationSize(def.variant);
@@ -83,21 +95,23 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
   f.truncated.assign(L, 0);
 
   std::uint64_t episode = 0;
-  m.env.reset(episodeSeed(seed, episode));
+  env.reset(episodeSeed(seed, episode));
   std::vector<double> ret(n, 0.0);
   int length = 0;
   for (int t = 0; t < f.steps; ++t) {
-    const EnvStep& before = m.env.last();
+    const EnvStep& before = env.last();
     const Decision d = act.pipeline.decide(before.observations, before.neighbours);
     append(f.decision_obs, d.observations);
     f.decision_z.insert(f.decision_z.end(), act.decision.latents().begin(), act.decision.latents().end());
+    f.decision_logp.insert(f.decision_logp.end(), act.decision.logProbs().begin(), act.decision.logProbs().end());
     if (prio) {
       append(f.priority_obs, before.observations);
       f.priority_z.insert(f.priority_z.end(), act.priority->latents().begin(), act.priority->latents().end());
+      f.priority_logp.insert(f.priority_logp.end(), act.priority->logProbs().begin(), act.priority->logProbs().end());
     }
     std::vector<CavCommand> actions(n);
     for (int i = 0; i < n; ++i) actions[i] = {d.actions(i, 0), d.actions(i, 1)};
-    const EnvStep& s = m.env.step(actions);
+    const EnvStep& s = env.step(actions);
     ++length;
     for (int i = 0; i < n; ++i) {
       f.rewards.push_back(static_cast<float>(s.rewards[i]));
@@ -114,6 +128,9 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
       EpisodeStat e;
       for (double r : ret) e.mean_agent_return += r / n;
       e.collided = collided;
+      e.agent_agent = s.collisions.anyAgentAgent();
+      e.agent_lane = s.collisions.anyAgentLane();
+      e.agent_vehicle = s.collisions.anyAgentVehicle();
       e.length = length;
       f.episodes.push_back(e);
     } else if (t == f.steps - 1) {
@@ -129,7 +146,7 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
       if (prio) append(f.bootstrap_priority_obs, s.observations);
     }
     if (s.done && t + 1 < f.steps) {
-      m.env.reset(episodeSeed(seed, ++episode));
+      env.reset(episodeSeed(seed, ++episode));
       std::fill(ret.begin(), ret.end(), 0.0);
       length = 0;
     }
@@ -138,20 +155,23 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
   // step of it is trained on): every episode that starts in a fragment is counted once, as the reference's
   // envs, carried across iterations, count every episode in the iteration it ends in. Counting only the
   // episodes that end inside the fragment would leave out the long ones.
-  if (!m.env.last().done) {
+  if (!env.last().done) {
     for (bool done = false; !done;) {
-      const EnvStep& before = m.env.last();
+      const EnvStep& before = env.last();
       const Decision d = act.pipeline.decide(before.observations, before.neighbours);
       std::vector<CavCommand> actions(n);
       for (int i = 0; i < n; ++i) actions[i] = {d.actions(i, 0), d.actions(i, 1)};
-      const EnvStep& s = m.env.step(actions);
+      const EnvStep& s = env.step(actions);
       ++length;
       for (int i = 0; i < n; ++i) ret[i] += s.rewards[i];
       done = s.done;
       if (done) {
         EpisodeStat e;
         for (double r : ret) e.mean_agent_return += r / n;
-        e.collided = s.collisions.anyAgentAgent() || s.collisions.anyAgentLane() || s.collisions.anyAgentVehicle();
+        e.agent_agent = s.collisions.anyAgentAgent();
+        e.agent_lane = s.collisions.anyAgentLane();
+        e.agent_vehicle = s.collisions.anyAgentVehicle();
+        e.collided = e.agent_agent || e.agent_lane || e.agent_vehicle;
         e.length = length;
         e.played_on = true;
         f.episodes.push_back(e);

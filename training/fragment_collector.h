@@ -6,7 +6,9 @@
 // --sample-actions` under training rules, so the executed trajectory is that run's (tested). The observations
 // a bootstrap value needs at an episode's or the fragment's end are chosen by a second pipeline with its own
 // stream, which leaves the executed trajectory untouched. The fragment is a pure function of the weights
-// and (run seed, k, f).
+// and (run seed, k, f). Its scenario is drawn from the config's mixture (scenario_mixture.h): the collector
+// keeps one environment (one SUMO per process) and builds it anew when a fragment draws another member, and for
+// every fragment with SUMO-driven vehicles (their state would otherwise carry over from the previous fragment).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -21,11 +23,12 @@ class PolicySet;
 
 class FragmentCollector {
  public:
-  FragmentCollector(const TrainConfig& config, const EnvDef& env);
+  // Loads every member's scenario (throws ConfigError as trainingEnvDefs) and starts the first member's SUMO.
+  explicit FragmentCollector(const TrainConfig& config);
   ~FragmentCollector();
   Fragment collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index);
   std::string sumoVersion() const;
-  int agentCount() const;
+  int agentCount() const;  // the same for every member
 
  private:
   struct Impl;
@@ -34,7 +37,5 @@ class FragmentCollector {
 
 // The seed of fragment (iteration, index) of a run.
 std::uint64_t fragmentSeed(std::uint64_t run_seed, int iteration, int index);
-// The environment a run's fragments are collected on: its scenario, default co-simulation settings.
-EnvDef trainingEnvDef(const TrainConfig& config);
 
 }  // namespace xpmarl

@@ -1,6 +1,7 @@
 #include "mappo_trainer.h"
 
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <thread>
 
@@ -95,6 +96,7 @@ class IntraOpThreads {
 // One stage's data for the update, flattened over (fragment, step): [N, agents, ...].
 struct StageData {
   at::Tensor obs, z, logp_old, advantages, value_targets;
+  at::Tensor z_rollout, logp_rollout;  // the latents as collected and their log-probs under the rollout's policy
 };
 
 }  // namespace
@@ -200,11 +202,19 @@ struct MappoTrainer::Impl {
     return c;
   }
 
+  // first: the update's first minibatch, before any gradient step: measures first_ratio_deviation.
   StageStats step(ActorNet& actor, CentralCritic& critic, PpoOptimizer& opt, const ActionBox& box,
-                  const StageData& d, const at::Tensor& idx, const at::Tensor& entropy_noise, StageStats& acc) {
+                  const StageData& d, const at::Tensor& idx, const at::Tensor& entropy_noise, bool first,
+                  StageStats& acc) {
     const at::Tensor obs = d.obs.index_select(0, idx);
     const NormalParams p = actor->forward(obs);
     const TanhNormal dist(p.loc, p.scale, box);
+    if (first) {
+      torch::NoGradGuard no_grad;
+      const at::Tensor ratio =
+          (dist.logProbOfLatent(d.z_rollout.index_select(0, idx)) - d.logp_rollout.index_select(0, idx)).exp();
+      acc.first_ratio_deviation = (ratio - 1).abs().max().item<double>();
+    }
     const at::Tensor logp = dist.logProbOfLatent(d.z.index_select(0, idx));
     const at::Tensor entropy = dist.entropyEstimateFromNoise(entropy_noise);
     const at::Tensor values = critic->forward(obs);
@@ -254,8 +264,10 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
   const int64_t N = F * L;
 
   auto prepare = [&](ActorNet& actor, CentralCritic& critic, const ActionBox& box, at::Tensor obs, at::Tensor z,
-                     at::Tensor boot, bool zero_slots) {
+                     at::Tensor logp_rollout, at::Tensor boot, bool zero_slots) {
     StageData d;
+    d.z_rollout = z.reshape({N, n, z.size(-1)});
+    d.logp_rollout = logp_rollout.reshape({N, n});
     auto [adv, vt] = m.gae(critic, obs, boot, batch, rewards, terminated, truncated, zero_slots);
     torch::NoGradGuard no_grad;
     const NormalParams p = actor->forward(obs);
@@ -279,7 +291,7 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
       side_by_side, intra,
       [&] {
         dec = prepare(w.decision, m.decision_critic, w.decision_box, stack(batch, &Fragment::decision_obs, {F, L, n, W}),
-                      stack(batch, &Fragment::decision_z, {F, L, n, 2}),
+                      stack(batch, &Fragment::decision_z, {F, L, n, 2}), stack(batch, &Fragment::decision_logp, {F, L, n}),
                       stack(batch, &Fragment::bootstrap_decision_obs, {boots, n, W}),
                       m.config.decision_next_value_zero_slots);
       },
@@ -287,7 +299,7 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
         if (!prio) return;
         pri = prepare(w.priority, m.priority_critic, w.priority_box,
                       stack(batch, &Fragment::priority_obs, {F, L, n, kPriorityWidth}),
-                      stack(batch, &Fragment::priority_z, {F, L, n, 1}),
+                      stack(batch, &Fragment::priority_z, {F, L, n, 1}), stack(batch, &Fragment::priority_logp, {F, L, n}),
                       stack(batch, &Fragment::bootstrap_priority_obs, {boots, n, kPriorityWidth}), false);
       });
   if (prio && m.config.reference_shared_advantage) {
@@ -308,15 +320,22 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
       const at::Tensor pri_noise = prio ? at::randn({mb, n, 1}, m.generator, noise_options) : at::Tensor();
       runStages(
           side_by_side, intra,
-          [&] { m.step(w.decision, m.decision_critic, *m.decision_opt, w.decision_box, dec, idx, dec_noise, stats.decision); },
           [&] {
-            if (prio) m.step(w.priority, m.priority_critic, *m.priority_opt, w.priority_box, pri, idx, pri_noise, stats.priority);
+            m.step(w.decision, m.decision_critic, *m.decision_opt, w.decision_box, dec, idx, dec_noise, steps == 0,
+                   stats.decision);
+          },
+          [&] {
+            if (prio)
+              m.step(w.priority, m.priority_critic, *m.priority_opt, w.priority_box, pri, idx, pri_noise, steps == 0,
+                     stats.priority);
           });
       ++steps;
     }
   }
+  if (steps == 0)  // ppo.epochs 0: collect only
+    stats.decision.first_ratio_deviation = stats.priority.first_ratio_deviation = std::nan("");
   for (StageStats* s : {&stats.decision, &stats.priority}) {
-    if (steps == 0) break;  // ppo.epochs 0: collect only
+    if (steps == 0) break;
     s->objective /= steps;
     s->critic /= steps;
     s->entropy /= steps;

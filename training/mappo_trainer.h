@@ -11,7 +11,9 @@
 // (the reference's GAE reads them from the env's next observation), which matters wherever the decision
 // advantage is used.
 // GAE runs once per iteration before the epochs with the weights that collected the batch; the old
-// log-probabilities are evaluated then too, from the stored latents (exact, no atanh round trip).
+// log-probabilities are evaluated then too, from the stored latents (exact, no atanh round trip; with
+// logprob_from_action at the round-tripped latent, as the reference). The rollout's own log-probabilities
+// only serve the first_ratio_deviation check.
 // Threads: with two stages and threads >= 2 the stages run side by side, each on its own thread with
 // threads / 2 LibTorch threads (they share no parameters; the entropy noise of both is drawn in the
 // sequential order first), so 2 threads give the same weights as 1, bit for bit. One stage uses all threads.
@@ -30,6 +32,10 @@ class PolicySet;
 
 struct StageStats {
   double objective = 0, critic = 0, entropy = 0, grad_norm = 0;  // means over the gradient steps
+  // max |ratio - 1| over the first minibatch, before any gradient step, with the ratio taken against the
+  // log-probabilities the rollout's policy computed: 0 up to float rounding when the update re-evaluates the
+  // observations (slots included) and latents the rollout acted on. NaN with ppo.epochs 0.
+  double first_ratio_deviation = 0;
 };
 
 struct UpdateStats {

@@ -141,12 +141,14 @@ std::pair<std::uint64_t, std::string> decodeWeights(const std::string& p) {
 std::string encodeFragment(const Fragment& f) {
   Writer w;
   w.put<std::uint64_t>(f.policy_version);
-  for (std::int32_t v : {f.iteration, f.index, f.steps, f.agents, f.decision_width}) w.put(v);
+  for (std::int32_t v : {f.iteration, f.index, f.scenario, f.background, f.steps, f.agents, f.decision_width}) w.put(v);
   w.put<std::uint8_t>(f.has_priority ? 1 : 0);
   w.array(f.decision_obs);
   w.array(f.decision_z);
   w.array(f.priority_obs);
   w.array(f.priority_z);
+  w.array(f.decision_logp);
+  w.array(f.priority_logp);
   w.array(f.rewards);
   w.array(f.terminated);
   w.array(f.truncated);
@@ -156,7 +158,8 @@ std::string encodeFragment(const Fragment& f) {
   w.put<std::uint32_t>(static_cast<std::uint32_t>(f.episodes.size()));
   for (const EpisodeStat& e : f.episodes) {
     w.put(e.mean_agent_return);
-    w.put<std::uint8_t>((e.collided ? 1 : 0) | (e.played_on ? 2 : 0));
+    w.put<std::uint8_t>((e.collided ? 1 : 0) | (e.played_on ? 2 : 0) | (e.agent_agent ? 4 : 0) |
+                        (e.agent_lane ? 8 : 0) | (e.agent_vehicle ? 16 : 0));
     w.put<std::int32_t>(e.length);
   }
   return w.out;
@@ -168,11 +171,13 @@ Fragment decodeFragment(const std::string& p) {
   f.policy_version = r.get<std::uint64_t>("fragment header");
   f.iteration = r.get<std::int32_t>("fragment header");
   f.index = r.get<std::int32_t>("fragment header");
+  f.scenario = r.get<std::int32_t>("fragment header");
+  f.background = r.get<std::int32_t>("fragment header");
   f.steps = r.get<std::int32_t>("fragment header");
   f.agents = r.get<std::int32_t>("fragment header");
   f.decision_width = r.get<std::int32_t>("fragment header");
   const std::uint8_t prio = r.get<std::uint8_t>("fragment header");
-  if (f.iteration < 0 || f.index < 0 || f.steps < 1 || f.steps > 100000 || f.agents < 1 || f.agents > 1000 ||
+  if (f.iteration < 0 || f.index < 0 || f.scenario < 0 || f.background < 0 || f.background > 10000 || f.steps < 1 || f.steps > 100000 || f.agents < 1 || f.agents > 1000 ||
       (f.decision_width != 32 && f.decision_width != 36) || prio > 1)
     throw ProtocolError("fragment: implausible header");
   f.has_priority = prio == 1;
@@ -180,6 +185,8 @@ Fragment decodeFragment(const std::string& p) {
   f.decision_z = r.array<float>("decision_z");
   f.priority_obs = r.array<float>("priority_obs");
   f.priority_z = r.array<float>("priority_z");
+  f.decision_logp = r.array<float>("decision_logp");
+  f.priority_logp = r.array<float>("priority_logp");
   f.rewards = r.array<float>("rewards");
   f.terminated = r.array<std::uint8_t>("terminated");
   f.truncated = r.array<std::uint8_t>("truncated");
@@ -195,8 +202,11 @@ Fragment decodeFragment(const std::string& p) {
     const std::uint8_t flags = r.get<std::uint8_t>("episode");
     e.collided = (flags & 1) != 0;
     e.played_on = (flags & 2) != 0;
+    e.agent_agent = (flags & 4) != 0;
+    e.agent_lane = (flags & 8) != 0;
+    e.agent_vehicle = (flags & 16) != 0;
     e.length = r.get<std::int32_t>("episode");
-    if (!std::isfinite(e.mean_agent_return) || e.length < 1 || flags > 3 || (!e.played_on && e.length > f.steps) ||
+    if (!std::isfinite(e.mean_agent_return) || e.length < 1 || flags > 31 || e.collided != (e.agent_agent || e.agent_lane || e.agent_vehicle) || (!e.played_on && e.length > f.steps) ||
         e.length > 100000)
       throw ProtocolError("fragment: implausible episode record");
     f.episodes.push_back(e);
@@ -208,6 +218,8 @@ Fragment decodeFragment(const std::string& p) {
   expectSize("decision_z", f.decision_z.size(), L * n * 2);
   expectSize("priority_obs", f.priority_obs.size(), f.has_priority ? L * n * 32 : 0);
   expectSize("priority_z", f.priority_z.size(), f.has_priority ? L * n : 0);
+  expectSize("decision_logp", f.decision_logp.size(), L * n);
+  expectSize("priority_logp", f.priority_logp.size(), f.has_priority ? L * n : 0);
   expectSize("rewards", f.rewards.size(), L * n);
   expectSize("terminated", f.terminated.size(), L);
   expectSize("truncated", f.truncated.size(), L);
@@ -228,6 +240,8 @@ Fragment decodeFragment(const std::string& p) {
   expectFinite("decision_z", f.decision_z);
   expectFinite("priority_obs", f.priority_obs);
   expectFinite("priority_z", f.priority_z);
+  expectFinite("decision_logp", f.decision_logp);
+  expectFinite("priority_logp", f.priority_logp);
   expectFinite("rewards", f.rewards);
   expectFinite("bootstrap_decision_obs", f.bootstrap_decision_obs);
   expectFinite("bootstrap_priority_obs", f.bootstrap_priority_obs);

@@ -370,7 +370,7 @@ int runRolloutWorker(const std::string& learner, std::ostream& log) {
         }
         config = trainConfigFromJson(j, "the learner's config");
         useTorchThreads(1);
-        collector = std::make_unique<FragmentCollector>(*config, trainingEnvDef(*config));
+        collector = std::make_unique<FragmentCollector>(*config);
       } else if (h.type == MessageType::Weights) {
         auto [v, bytes] = decodeWeights(body);
         {

@@ -1,5 +1,6 @@
 #include "train_config.h"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 
@@ -17,6 +18,8 @@ const std::set<std::string> kKeys = {"model",
                                      "stale_respawn_observation",
                                      "steering_log_across_spawns",
                                      "scenario",
+                                     "scenarios",
+                                     "pools",
                                      "seed",
                                      "frames_per_iteration",
                                      "fragment_steps",
@@ -58,25 +61,122 @@ void readString(const nlohmann::json& j, const std::string& where, const char* n
   out = j.at(name).get<std::string>();
 }
 
+void readDouble(const nlohmann::json& j, const std::string& where, const char* name, double& out, double min_exclusive,
+                std::vector<std::string>& bad) {
+  if (!j.contains(name)) return;
+  const auto& v = j.at(name);
+  if (!v.is_number() || !(v.get<double>() > min_exclusive) || !std::isfinite(v.get<double>()))
+    return bad.push_back(key(where, name) + " must be a number > " + std::to_string(min_exclusive));
+  out = v.get<double>();
+}
+
+// "background": N or [MIN, MAX].
+void readBackground(const nlohmann::json& j, const std::string& where, int& lo, int& hi, std::vector<std::string>& bad) {
+  if (!j.contains("background")) return;
+  const auto& v = j.at("background");
+  auto count = [](const nlohmann::json& x) { return x.is_number_integer() && x.get<long long>() >= 0 && x.get<long long>() <= 10000; };
+  if (count(v)) {
+    lo = hi = v.get<int>();
+  } else if (v.is_array() && v.size() == 2 && count(v[0]) && count(v[1]) && v[0].get<int>() <= v[1].get<int>()) {
+    lo = v[0].get<int>();
+    hi = v[1].get<int>();
+  } else {
+    bad.push_back(key(where, "background") + " must be a vehicle count 0..10000 or [MIN, MAX] with MIN <= MAX");
+  }
+}
+
+void checkKeys(const nlohmann::json& j, const std::string& where, const std::set<std::string>& known,
+               std::vector<std::string>& bad) {
+  for (const auto& [k, v] : j.items())
+    if (!known.count(k)) {
+      std::string names;
+      for (const auto& n : known) names += (names.empty() ? "" : ", ") + n;
+      bad.push_back(key(where, k) + " is not a known key (known: " + names + ")");
+    }
+}
+
+std::vector<TrainScenario> readScenarios(const nlohmann::json& list, const std::string& where,
+                                         std::vector<std::string>& bad) {
+  std::vector<TrainScenario> out;
+  if (!list.is_array() || list.empty()) {
+    bad.push_back(key(where, "scenarios") + " must be a non-empty array of {\"scenario\", \"weight\", ...}");
+    return out;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = where + ": 'scenarios'[" + std::to_string(i) + "]";
+    const auto& e = list[i];
+    if (!e.is_object()) {
+      bad.push_back(at + " must be an object");
+      continue;
+    }
+    checkKeys(e, at, {"scenario", "weight", "agents", "background", "episode_steps"}, bad);
+    TrainScenario s;
+    if (!e.contains("scenario")) bad.push_back(at + ": 'scenario' is required");
+    readString(e, at, "scenario", s.scenario, bad);
+    readDouble(e, at, "weight", s.weight, 0.0, bad);
+    readInt(e, at, "agents", s.agents, 1, bad);
+    readBackground(e, at, s.background_min, s.background_max, bad);
+    readInt(e, at, "episode_steps", s.episode_steps, 2, bad);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<ScenarioPool> readPools(const nlohmann::json& list, const std::string& where, std::vector<std::string>& bad) {
+  std::vector<ScenarioPool> out;
+  if (!list.is_array()) {
+    bad.push_back(key(where, "pools") + " must be an array of {\"type\", \"count\", \"seed\", ...}");
+    return out;
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = where + ": 'pools'[" + std::to_string(i) + "]";
+    const auto& e = list[i];
+    if (!e.is_object()) {
+      bad.push_back(at + " must be an object");
+      continue;
+    }
+    checkKeys(e, at, {"type", "count", "seed", "weight", "agents", "background", "size", "episode_steps"}, bad);
+    ScenarioPool p;
+    readString(e, at, "type", p.type, bad);
+    if (p.type != "grid" && p.type != "spider" && p.type != "random")
+      bad.push_back(at + ": 'type' must be grid, spider or random (got '" + p.type + "')");
+    readInt(e, at, "count", p.count, 1, bad);
+    if (!e.contains("seed") || !e.at("seed").is_number_integer() || e.at("seed").get<long long>() < 0)
+      bad.push_back(at + ": 'seed' (the first network's seed) is required, a non-negative integer");
+    else
+      p.seed = e.at("seed").get<std::uint64_t>();
+    readDouble(e, at, "weight", p.weight, 0.0, bad);
+    readInt(e, at, "agents", p.agents, 1, bad);
+    readBackground(e, at, p.background_min, p.background_max, bad);
+    readInt(e, at, "size", p.size, 2, bad);
+    readInt(e, at, "episode_steps", p.episode_steps, 2, bad);
+    out.push_back(p);
+  }
+  return out;
+}
+
+nlohmann::json backgroundJson(int lo, int hi) {
+  return lo == hi ? nlohmann::json(lo) : nlohmann::json::array({lo, hi});
+}
+
 }  // namespace
 
 TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw Error(where + ": expected a JSON object");
   std::vector<std::string> bad;
   TrainConfig c;
-  for (const auto& [k, v] : j.items())
-    if (!kKeys.count(k)) {
-      std::string known;
-      for (const auto& n : kKeys) known += (known.empty() ? "" : ", ") + n;
-      bad.push_back(key(where, k) + " is not a known key (known: " + known + ")");
-    }
+  checkKeys(j, where, kKeys, bad);
   readString(j, where, "model", c.model, bad);
   try {
     parseModelVariant(c.model);
   } catch (const Error&) {
     bad.push_back(key(where, "model") + " must be one of m1, m2, m3, m4, m5 (got '" + c.model + "')");
   }
-  readString(j, where, "scenario", c.scenario, bad);
+  if (j.contains("scenario") && j.contains("scenarios"))
+    bad.push_back(key(where, "scenario") + " and 'scenarios' exclude each other (one scenario is a mixture of one)");
+  readString(j, where, "scenario", c.scenarios.front().scenario, bad);
+  if (j.contains("scenarios")) c.scenarios = readScenarios(j.at("scenarios"), where, bad);
+  if (j.contains("pools")) c.pools = readPools(j.at("pools"), where, bad);
   if (j.contains("seed")) {
     if (!j.at("seed").is_number_unsigned() && !(j.at("seed").is_number_integer() && j.at("seed").get<long long>() >= 0))
       bad.push_back(key(where, "seed") + " must be a non-negative integer");
@@ -146,8 +246,25 @@ TrainConfig loadTrainConfig(const std::string& path) {
 }
 
 nlohmann::json toJson(const TrainConfig& c) {
-  return {{"model", c.model},
-          {"scenario", c.scenario},
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const TrainScenario& s : c.scenarios) {
+    nlohmann::json e = {{"scenario", s.scenario}, {"weight", s.weight}};
+    if (s.agents > 0) e["agents"] = s.agents;
+    if (s.background_max > 0) e["background"] = backgroundJson(s.background_min, s.background_max);
+    if (s.episode_steps > 0) e["episode_steps"] = s.episode_steps;
+    scenarios.push_back(e);
+  }
+  nlohmann::json pools = nlohmann::json::array();
+  for (const ScenarioPool& p : c.pools)
+    pools.push_back({{"type", p.type},
+                     {"count", p.count},
+                     {"seed", p.seed},
+                     {"weight", p.weight},
+                     {"agents", p.agents},
+                     {"background", backgroundJson(p.background_min, p.background_max)},
+                     {"size", p.size},
+                     {"episode_steps", p.episode_steps}});
+  nlohmann::json j = {{"model", c.model},
           {"seed", c.seed},
           {"frames_per_iteration", c.frames_per_iteration},
           {"fragment_steps", c.fragment_steps},
@@ -165,6 +282,15 @@ nlohmann::json toJson(const TrainConfig& c) {
           {"noise_reference_layout", c.noise_reference_layout},
           {"ppo", toJson(c.ppo)},
           {"network", toJson(c.network)}};
+  // A plain single scenario keeps the single key, as configs write it.
+  const TrainScenario& first = c.scenarios.front();
+  if (c.scenarios.size() == 1 && first.weight == 1 && first.agents == 0 && first.background_max == 0 &&
+      first.episode_steps == 0)
+    j["scenario"] = first.scenario;
+  else
+    j["scenarios"] = scenarios;
+  if (!c.pools.empty()) j["pools"] = pools;
+  return j;
 }
 
 }  // namespace xpmarl

@@ -9,6 +9,7 @@
 // fragment, and a resumed run repeats exactly what the uninterrupted one would have done.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -17,9 +18,39 @@
 
 namespace xpmarl {
 
+// One member of a training mixture: a scenario, how often fragments draw it, and what changes in it.
+struct TrainScenario {
+  std::string scenario = "cpm_intersection";  // a scenario name (sumo_net/scenarios) or a JSON file
+  double weight = 1;                          // relative draw probability (> 0)
+  int agents = 0;                             // CAVs; 0: the scenario's. Every member needs the same count
+                                              // (the centralised critic reads all agents' observations)
+  int background_min = 0, background_max = 0; // SUMO-driven vehicles (--background style), drawn uniformly
+                                              // per fragment from [min, max]
+  int episode_steps = 0;                      // 0: the scenario's (cpm_full's 1,200 would be played on past
+                                              // every fragment's end for the episode statistics)
+};
+
+// Generated networks in training: `count` xpmarl-generate scenarios of one type, seeds seed .. seed+count-1,
+// made once in the run folder at the start of a run (scenario_pool.h) and then members of the mixture, each
+// with weight weight / count.
+struct ScenarioPool {
+  std::string type = "grid";  // grid, spider, random
+  int count = 1;
+  std::uint64_t seed = 0;
+  double weight = 1;
+  int agents = 4;
+  int background_min = 0, background_max = 0;
+  int size = 4;               // xpmarl-generate --size
+  int episode_steps = 128;    // xpmarl-generate --steps
+};
+
 struct TrainConfig {
   std::string model = "m1";                    // m1..m5 (SPEC §7.5)
-  std::string scenario = "cpm_intersection";   // a scenario name (sumo_net/scenarios) or a JSON file
+  // The mixture fragments draw their scenario from (scenario_mixture.h); a config's single "scenario" key is a
+  // mixture of one. Generated pools are added to it at the start of a run (expandPools), so a run folder's
+  // config.json lists every member with its files.
+  std::vector<TrainScenario> scenarios{TrainScenario{}};
+  std::vector<ScenarioPool> pools;             // not yet generated (empty in a run folder's config.json)
   std::uint64_t seed = 0;                      // run seed: network init, minibatch order, every fragment
   int frames_per_iteration = 4096;             // env-steps per iteration (each carries all agents)
   int fragment_steps = 128;                    // env-steps per fragment (SPEC §7.2: 32 envs x 128)

@@ -22,6 +22,7 @@
 #include "mappo_trainer.h"
 #include "rl/torch_policy.h"
 #include "rollout_server.h"
+#include "scenario_pool.h"
 
 namespace fs = std::filesystem;
 
@@ -31,9 +32,10 @@ namespace {
 constexpr int kCheckpointsKept = 2;
 const char* kCsvHeader =
     "iteration,frames,episodes,mean_episode_reward,collision_rate,mean_episode_length,mean_episode_reward_inside,"
+    "agent_agent_endings,agent_lane_endings,agent_vehicle_endings,fragments_per_scenario,background_vehicles,"
     "decision_objective,decision_critic,decision_entropy,decision_grad_norm,"
     "priority_objective,priority_critic,priority_entropy,priority_grad_norm,"
-    "decision_lr,priority_lr,rollout_seconds,update_seconds,seconds,frames_per_second";
+    "decision_lr,priority_lr,decision_first_ratio_deviation,priority_first_ratio_deviation,rollout_seconds,update_seconds,seconds,frames_per_second";
 
 struct Best {
   double reward = -std::numeric_limits<double>::infinity();
@@ -43,30 +45,53 @@ struct Best {
 struct BatchStats {
   int episodes = 0;
   double mean_reward = 0, collision_rate = 0, mean_length = 0;
+  double agent_agent = 0, agent_lane = 0, agent_vehicle = 0;  // episodes ended by each kind, per episode
+  std::vector<int> fragments_per_scenario;                     // by mixture member
+  double background = 0;                                       // SUMO-driven vehicles per fragment (mean)
   double mean_reward_inside = 0;  // episodes that ended inside their fragment only (biased short: not selected on)
 };
 
-BatchStats summarise(const std::vector<Fragment>& batch) {
+BatchStats summarise(const std::vector<Fragment>& batch, std::size_t members) {
   BatchStats s;
+  s.fragments_per_scenario.assign(members, 0);
   int inside = 0;
-  for (const Fragment& f : batch)
+  for (const Fragment& f : batch) {
+    if (f.scenario < 0 || static_cast<std::size_t>(f.scenario) >= members)
+      throw Error("training: a fragment of scenario " + std::to_string(f.scenario) + ", the mixture has " +
+                  std::to_string(members));
+    ++s.fragments_per_scenario[static_cast<std::size_t>(f.scenario)];
+    s.background += static_cast<double>(f.background) / static_cast<double>(batch.size());
     for (const EpisodeStat& e : f.episodes) {
       ++s.episodes;
       s.mean_reward += e.mean_agent_return;
       s.collision_rate += e.collided ? 1.0 : 0.0;
+      s.agent_agent += e.agent_agent ? 1.0 : 0.0;
+      s.agent_lane += e.agent_lane ? 1.0 : 0.0;
+      s.agent_vehicle += e.agent_vehicle ? 1.0 : 0.0;
       s.mean_length += e.length;
       if (!e.played_on) {
         ++inside;
         s.mean_reward_inside += e.mean_agent_return;
       }
     }
+  }
   if (s.episodes > 0) {
     s.mean_reward /= s.episodes;
     s.collision_rate /= s.episodes;
+    s.agent_agent /= s.episodes;
+    s.agent_lane /= s.episodes;
+    s.agent_vehicle /= s.episodes;
     s.mean_length /= s.episodes;
   }
   if (inside > 0) s.mean_reward_inside /= inside;
   return s;
+}
+
+// "a;b;c": one CSV field.
+std::string joined(const std::vector<int>& v) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ";" : "") + std::to_string(v[i]);
+  return out;
 }
 
 std::string readFile(const std::string& path) {
@@ -95,7 +120,7 @@ std::string utcNow() {
 class Run {
  public:
   Run(const TrainConfig& config, const TrainOptions& options)
-      : cfg_(config), opt_(options), collector_(config, trainingEnvDef(config)),
+      : cfg_(config), opt_(options), collector_(config),
         trainer_(config, collector_.agentCount(), threads()) {
     if (options.workers > 0 || !options.listen.empty()) {
       RolloutServerDef d;
@@ -186,7 +211,7 @@ class Run {
           batch.push_back(collector_.collect(trainer_.policies(), static_cast<std::uint64_t>(k), k, f));
       }
       const double rollout_s = seconds(t0);
-      const BatchStats st = summarise(batch);
+      const BatchStats st = summarise(batch, cfg_.scenarios.size());
       const bool new_best = st.episodes > 0 && st.mean_reward > best_.reward;
       if (new_best) {
         best_ = {st.mean_reward, k};
@@ -206,10 +231,13 @@ class Run {
       const double fps = cfg_.frames_per_iteration / iter_s;
       csv << k << "," << static_cast<std::int64_t>(k + 1) * cfg_.frames_per_iteration << "," << st.episodes << ","
           << st.mean_reward << "," << st.collision_rate << "," << st.mean_length << "," << st.mean_reward_inside << ","
+          << st.agent_agent << "," << st.agent_lane << "," << st.agent_vehicle << ","
+          << joined(st.fragments_per_scenario) << "," << st.background << ","
           << u.decision.objective
           << "," << u.decision.critic << "," << u.decision.entropy << "," << u.decision.grad_norm << ","
           << u.priority.objective << "," << u.priority.critic << "," << u.priority.entropy << ","
-          << u.priority.grad_norm << "," << lr_d << "," << lr_p << "," << rollout_s << "," << u.seconds << ","
+          << u.priority.grad_norm << "," << lr_d << "," << lr_p << ","
+          << u.decision.first_ratio_deviation << "," << u.priority.first_ratio_deviation << "," << rollout_s << "," << u.seconds << ","
           << iter_s << "," << fps << "\n";
       csv.flush();
       if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
@@ -271,7 +299,9 @@ int startTraining(const TrainConfig& config, const TrainOptions& options) {
     throw Error("'" + options.out_dir + "' already holds a training run (use --resume " + options.out_dir + ")");
   fs::create_directories(options.out_dir);
   useTorchThreads(options.threads > 0 ? options.threads : config.torch_threads);
-  Run run(config, options);
+  TrainConfig resolved = config;
+  expandPools(resolved, options.out_dir, options.progress);
+  Run run(resolved, options);
   run.writeStartFiles();
   return run.loop();
 }

@@ -31,6 +31,8 @@ void validateRunConfig(RunConfig& c) {
     problems.push_back("--policy: the rule-based controller uses no policy");
   if (c.controller == "rule" && c.sample_actions)
     problems.push_back("--sample-actions: the rule-based controller has no action distribution");
+  if (c.zero_slots && (c.controller == "rule" || c.controller == "m2"))
+    problems.push_back("--zero-slots: " + c.controller + " has no action slots (m1, m3, m4, m5 have)");
   if (c.controller != "rule" && c.policy.empty()) {
     const std::string shipped = c.models_dir + "/" + c.controller + ".pt";
     if (isRegularFile(shipped))
@@ -87,6 +89,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"sample_actions", c.sample_actions},
                         {"stale_respawn_observation", c.stale_respawn_observation},
                         {"noise_reference_layout", c.noise_reference_layout},
+                        {"zero_slots", c.zero_slots},
                         {"background", c.background},
                         {"fcd_output", c.fcd_output},
                         {"metrics_output", c.metrics_output},

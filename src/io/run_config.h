@@ -34,6 +34,7 @@ struct RunConfig {
   bool sample_actions = false;           // m1..m5: sample actions/scores (seeded) instead of the mode
   bool stale_respawn_observation = false; // the reference's order: observe before re-spawns (SPEC §9.2)
   bool noise_reference_layout = false;   // M5: the reference code's noise layout and placeholder noise
+  bool zero_slots = false;               // m1, m3..m5 (an ablation): the decision actor's action slots held at 0
   int background = 0;
   std::string fcd_output;
   std::string metrics_output;

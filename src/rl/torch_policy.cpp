@@ -129,7 +129,7 @@ struct TorchDecisionPolicy::State {
   at::Generator generator;
   int n = 0;
   at::Tensor noise;  // [n, 2] standard normals of this step
-  std::vector<float> latents;
+  std::vector<float> latents, log_probs;
 };
 
 TorchDecisionPolicy::TorchDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed)
@@ -146,9 +146,11 @@ void TorchDecisionPolicy::beginStep(int n_agents) {
   state_->n = n_agents;
   if (state_->sample) state_->noise = at::randn({n_agents, kActionDims}, state_->generator, at::kFloat);
   state_->latents.assign(static_cast<std::size_t>(n_agents) * kActionDims, 0.f);
+  state_->log_probs.assign(static_cast<std::size_t>(n_agents), 0.f);
 }
 
 const std::vector<float>& TorchDecisionPolicy::latents() const { return state_->latents; }
+const std::vector<float>& TorchDecisionPolicy::logProbs() const { return state_->log_probs; }
 
 Eigen::MatrixX2d TorchDecisionPolicy::act(const ObservationBatch& rows, const std::vector<int>& agents) {
   State& s = *state_;
@@ -161,9 +163,12 @@ Eigen::MatrixX2d TorchDecisionPolicy::act(const ObservationBatch& rows, const st
   at::Tensor z = params.loc;
   if (s.sample) z = params.loc + params.scale * s.noise;
   z = z.contiguous();
-  const at::Tensor action = TanhNormal(params.loc, params.scale, s.box).toAction(z).contiguous();
+  const TanhNormal dist(params.loc, params.scale, s.box);
+  const at::Tensor action = dist.toAction(z).contiguous();
+  const at::Tensor logp = dist.logProbOfLatent(z).contiguous();
   const float* a = action.data_ptr<float>();
   const float* zp = z.data_ptr<float>();
+  const float* lp = logp.data_ptr<float>();
   Eigen::MatrixX2d out(static_cast<long>(agents.size()), 2);
   for (std::size_t k = 0; k < agents.size(); ++k) {
     const int i = agents[k];
@@ -171,6 +176,7 @@ Eigen::MatrixX2d TorchDecisionPolicy::act(const ObservationBatch& rows, const st
     out(static_cast<long>(k), 1) = a[i * 2 + 1];
     s.latents[i * 2] = zp[i * 2];
     s.latents[i * 2 + 1] = zp[i * 2 + 1];
+    s.log_probs[i] = lp[i];
   }
   return out;
 }
@@ -180,7 +186,7 @@ struct TorchPriorityPolicy::State {
   ActionBox box;
   bool sample = false;
   at::Generator generator;
-  std::vector<float> latents;
+  std::vector<float> latents, log_probs;
 };
 
 TorchPriorityPolicy::TorchPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed)
@@ -206,12 +212,16 @@ std::vector<double> TorchPriorityPolicy::scores(const ObservationBatch& observat
   if (s.sample) z = params.loc + params.scale * at::randn(params.loc.sizes(), s.generator, at::kFloat);
   z = z.contiguous();
   s.latents.assign(z.data_ptr<float>(), z.data_ptr<float>() + observations.rows());
-  const at::Tensor score = TanhNormal(params.loc, params.scale, s.box).toAction(z).contiguous();
+  const TanhNormal dist(params.loc, params.scale, s.box);
+  const at::Tensor logp = dist.logProbOfLatent(z).contiguous();
+  s.log_probs.assign(logp.data_ptr<float>(), logp.data_ptr<float>() + observations.rows());
+  const at::Tensor score = dist.toAction(z).contiguous();
   const float* p = score.data_ptr<float>();
   return std::vector<double>(p, p + observations.rows());
 }
 
 const std::vector<float>& TorchPriorityPolicy::latents() const { return state_->latents; }
+const std::vector<float>& TorchPriorityPolicy::logProbs() const { return state_->log_probs; }
 
 void useTorchThreads(int n) { configureTorchThreads(n); }
 

@@ -58,6 +58,9 @@ class TorchDecisionPolicy final : public DecisionPolicy {
   // [n_agents * 2] pre-tanh latents of this step's actions (the last pass that served each agent), agent-major:
   // what training stores to evaluate log-probabilities exactly.
   const std::vector<float>& latents() const;
+  // [n_agents] log-probabilities of those latents under the pass that chose them (exact, at the latent):
+  // what the PPO ratio's first step is checked against.
+  const std::vector<float>& logProbs() const;
 
  private:
   struct State;
@@ -69,7 +72,8 @@ class TorchPriorityPolicy final : public PriorityPolicy {
   TorchPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed);  // throws if the set has none
   int observationSize() const override;
   std::vector<double> scores(const ObservationBatch& observations) override;
-  const std::vector<float>& latents() const;  // [n_agents] pre-tanh latents of the last scores
+  const std::vector<float>& latents() const;   // [n_agents] pre-tanh latents of the last scores
+  const std::vector<float>& logProbs() const;  // [n_agents] their log-probabilities (exact, at the latent)
 
  private:
   struct State;

@@ -26,6 +26,7 @@ DecisionPipeline::DecisionPipeline(const DecisionPipelineDef& def, DecisionPolic
                 " values, the model needs " + std::to_string(decisionObservationSize(def.variant)));
   if (usesPriorityPolicy(def.variant) && !priority) throw Error(model + " needs a priority policy");
   if (!usesPriorityPolicy(def.variant)) priority_ = nullptr;
+  if (def.zero_slots && def.variant == ModelVariant::M2) throw Error("M2 has no action slots to hold at zero");
   const DecisionSeeds seeds = decisionSeeds(seed);
   if (def.variant == ModelVariant::M4) random_rank_ = std::make_unique<RandomPriority>(seeds.rank);
   if (def.variant == ModelVariant::M5) noise_ = std::make_unique<SlotNoise>(def.noise, seeds.noise);
@@ -52,14 +53,17 @@ Decision DecisionPipeline::decide(const ObservationBatch& observations,
   } else {
     ObservationBatch base = ObservationBatch::Zero(n, kXpObservationSize);
     base.leftCols(kObservationSize) = observations;
-    const std::vector<ObservedNeighbours> agents = agentNeighbours(neighbours, n);
+    // Without neighbours nothing is propagated: every slot stays zero.
+    const std::vector<ObservedNeighbours> agents =
+        def_.zero_slots ? std::vector<ObservedNeighbours>(n) : agentNeighbours(neighbours, n);
     if (def_.variant == ModelVariant::M3) {
       r = actWithOpponentModeling(base, agents, decision_);
     } else {
       d.rank = random_rank_ ? random_rank_->rank(n) : rankByPriority(priority_->scores(observations));
-      if (noise_) noise_->beginStep(n);
-      r = def_.level_batched ? propagateLevelBatched(base, agents, d.rank, decision_, noise_.get())
-                             : propagateSequential(base, agents, d.rank, decision_, noise_.get());
+      const SlotNoise* noise = def_.zero_slots ? nullptr : noise_.get();
+      if (noise) noise_->beginStep(n);
+      r = def_.level_batched ? propagateLevelBatched(base, agents, d.rank, decision_, noise)
+                             : propagateSequential(base, agents, d.rank, decision_, noise);
     }
   }
   for (int i = 0; i < n; ++i)

@@ -30,6 +30,9 @@ struct DecisionPipelineDef {
   ModelVariant variant = ModelVariant::M1;
   bool level_batched = true;     // false: one policy pass per agent in rank order (same actions)
   CommunicationNoiseDef noise;   // M5
+  // An ablation (M1, M3-M5): the decision actor's 4 action slots are held at zero, as if no neighbour had
+  // communicated; priorities and rank are still computed. Measures what a policy owes to propagated actions.
+  bool zero_slots = false;
 };
 
 // The random streams of one pipeline (decision and priority sampling, M4 ranks, M5 slot noise).

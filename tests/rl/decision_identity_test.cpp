@@ -41,7 +41,7 @@ TEST_P(DecisionIdentity, CollectorAndXpmarlSumoChooseTheSameActionsStepByStep) {
   const int iteration = 3, index = 5;
   Fragment f;
   {
-    FragmentCollector collector(cfg, trainingEnvDef(cfg));
+    FragmentCollector collector(cfg);
     f = collector.collect(set, 0, iteration, index);
   }
   ASSERT_GE(f.episodes.size(), 1u) << "the fragment should hold at least one episode end";

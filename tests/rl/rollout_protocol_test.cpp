@@ -26,13 +26,17 @@ Fragment sample() {
   for (int i = 0; i < 3 * 2 * 2; ++i) f.decision_z.push_back(-0.5f + 0.1f * i);
   for (int i = 0; i < 3 * 2 * 32; ++i) f.priority_obs.push_back(0.02f * i);
   for (int i = 0; i < 3 * 2; ++i) f.priority_z.push_back(0.3f * i);
+  for (int i = 0; i < 3 * 2; ++i) f.decision_logp.push_back(-1.0f - 0.1f * i);
+  for (int i = 0; i < 3 * 2; ++i) f.priority_logp.push_back(-0.7f + 0.2f * i);
   for (int i = 0; i < 3 * 2; ++i) f.rewards.push_back(0.05f * i);
   f.terminated = {0, 1, 0};
   f.truncated = {0, 0, 1};
   f.bootstrap_steps = {2};
   f.bootstrap_decision_obs.assign(2 * 36, 0.5f);
   f.bootstrap_priority_obs.assign(2 * 32, 0.25f);
-  f.episodes = {{1.5, true, 2, false}, {0.2, false, 60, true}};
+  f.scenario = 3;
+  f.background = 12;
+  f.episodes = {{1.5, true, 2, false, false, false, true}, {0.2, false, 60, true}};
   return f;
 }
 
@@ -55,6 +59,8 @@ TEST(RolloutProtocol, FragmentRoundTripsExactly) {
   EXPECT_EQ(g.decision_z, f.decision_z);
   EXPECT_EQ(g.priority_obs, f.priority_obs);
   EXPECT_EQ(g.priority_z, f.priority_z);
+  EXPECT_EQ(g.decision_logp, f.decision_logp);
+  EXPECT_EQ(g.priority_logp, f.priority_logp);
   EXPECT_EQ(g.rewards, f.rewards);
   EXPECT_EQ(g.terminated, f.terminated);
   EXPECT_EQ(g.truncated, f.truncated);
@@ -63,6 +69,11 @@ TEST(RolloutProtocol, FragmentRoundTripsExactly) {
   ASSERT_EQ(g.episodes.size(), 2u);
   EXPECT_EQ(g.episodes[0].mean_agent_return, 1.5);
   EXPECT_TRUE(g.episodes[0].collided);
+  EXPECT_FALSE(g.episodes[0].agent_agent);
+  EXPECT_FALSE(g.episodes[0].agent_lane);
+  EXPECT_TRUE(g.episodes[0].agent_vehicle);
+  EXPECT_EQ(g.scenario, 3);
+  EXPECT_EQ(g.background, 12);
   EXPECT_FALSE(g.episodes[0].played_on);
   EXPECT_EQ(g.episodes[1].length, 60);  // played on past the 3 steps: allowed
   EXPECT_TRUE(g.episodes[1].played_on);
@@ -119,6 +130,9 @@ TEST(RolloutProtocol, InconsistentFragmentsAreRefusedWithTheReason) {
   EXPECT_NE(whyRefused(encodeFragment(f)).find("implausible header"), std::string::npos);
   f = sample();
   f.episodes[0].length = 0;
+  EXPECT_NE(whyRefused(encodeFragment(f)).find("episode record"), std::string::npos);
+  f = sample();
+  f.episodes[0].agent_vehicle = false;  // a collision of no kind
   EXPECT_NE(whyRefused(encodeFragment(f)).find("episode record"), std::string::npos);
   const std::string ok = encodeFragment(sample());
   EXPECT_NE(whyRefused(ok.substr(0, ok.size() - 1)).find("truncated message"), std::string::npos);
