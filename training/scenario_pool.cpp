@@ -24,7 +24,7 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-std::string firstLine(const fs::path& file) {
+std::string lastLine(const fs::path& file) {
   std::ifstream in(file);
   std::string line, last;
   while (std::getline(in, line))
@@ -55,9 +55,13 @@ void expandPools(TrainConfig& config, const std::string& run_dir, std::ostream* 
             << " --vehicles-per-hour 0 > " << quoted(err.string()) << " 2>&1";
         if (log) *log << "generating training network " << name << " (pool " << p << ")\n";
         const int rc = std::system(cmd.str().c_str());
-        if (!WIFEXITED(rc) || WEXITSTATUS(rc) != 0)
+        if (!WIFEXITED(rc) || WEXITSTATUS(rc) != 0) {
+          const std::string why = lastLine(err);
+          fs::remove_all(tmp);
+          fs::remove(err);
           throw Error("training pool " + std::to_string(p) + " (" + pool.type + ", seed " + std::to_string(seed) +
-                      "): xpmarl-generate failed: " + firstLine(err));
+                      "): xpmarl-generate failed: " + why);
+        }
         fs::remove(err);
         fs::rename(tmp, dir);
       }
