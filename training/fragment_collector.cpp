@@ -95,6 +95,7 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
   f.truncated.assign(L, 0);
 
   std::uint64_t episode = 0;
+  env.forgetEpisodes();
   env.reset(episodeSeed(seed, episode));
   std::vector<double> ret(n, 0.0);
   int length = 0;

@@ -110,6 +110,11 @@ void XpEnv::updateFeatures(int agent, const PathClosest& closest, const Boundary
   book.features = EgoFeatures{book.short_term_world, closest.distance, bounds.left, bounds.right};
 }
 
+void XpEnv::forgetEpisodes() {
+  agents_.clear();  // spawn() rebuilds every agent's book, with a zero steering log
+  started_ = false;
+}
+
 const EnvStep& XpEnv::reset(std::uint64_t seed) {
   SpawnRule rule;
   rule.range = def_.scenario.spawn;

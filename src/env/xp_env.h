@@ -96,6 +96,10 @@ class XpEnv {
  public:
   explicit XpEnv(const EnvDef& def);
   const EnvStep& reset(std::uint64_t seed);
+  // Forgets what a reset carries over from earlier episodes (the steering log across spawns): the next reset()
+  // places the agents as on a freshly built environment. A training fragment starts with it, so it does not
+  // depend on the fragments this environment ran before (a resume or another worker would not have them).
+  void forgetEpisodes();
   // One command per agent: [speed m/s, steering rad]. Throws Error for a wrong count or a NaN/Inf command.
   const EnvStep& step(const std::vector<CavCommand>& actions);
 

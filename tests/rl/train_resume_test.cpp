@@ -85,6 +85,30 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
   if (!HasFailure()) fs::remove_all(base);
 }
 
+// The reference mode carries state from one episode to the next (the steering log across spawns, SPEC §5):
+// a fragment must still be a function of (weights, seed, iteration, index) alone, so that a resume and the
+// worker processes repeat the uninterrupted in-process run.
+TEST(TrainResume, ReferenceModeResumesExactlyAndWorkersMatchInProcessCollection) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path base = freshDir("reference");
+  const fs::path cfg = writeConfig(base, R"({"model": "m1", "seed": 11, "frames_per_iteration": 512,
+    "fragment_steps": 128, "torch_threads": 1, "checkpoint_every": 1, "training_mode": "reference",
+    "ppo": {"iterations": 4, "epochs": 2, "minibatch": 256}})");
+  const fs::path a = base / "a", b = base / "b", w = base / "w";
+  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << read(base / "a.log");
+  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
+      << read(base / "b1.log");
+  ASSERT_EQ(run("--workers 0 --resume " + b.string(), base / "b2.log"), 0) << read(base / "b2.log");
+  ASSERT_EQ(run("--workers 2 --config " + cfg.string() + " --out " + w.string(), base / "w.log"), 0) << read(base / "w.log");
+  const std::string wa = read(a / "final_policy.pt");
+  ASSERT_FALSE(wa.empty());
+  EXPECT_TRUE(wa == read(b / "final_policy.pt")) << "the resumed run's final weights differ";
+  EXPECT_TRUE(wa == read(w / "final_policy.pt")) << "the run with workers has other weights";
+  EXPECT_EQ(learningColumns(a / "train.csv"), learningColumns(b / "train.csv"));
+  EXPECT_EQ(learningColumns(a / "train.csv"), learningColumns(w / "train.csv"));
+  if (!HasFailure()) fs::remove_all(base);
+}
+
 // M1 has two PPO stages; with 2 threads they update side by side (one LibTorch thread each), which must
 // give the weights of the 1-thread run bit for bit.
 TEST(TrainThreads, TwoStagesSideBySideEqualTheSequentialUpdate) {
