@@ -1,5 +1,7 @@
 #include "train_run.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -153,14 +155,46 @@ class Run {
     if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
   }
 
+  // The newest checkpoint that loads: the one last_checkpoint.json names, else (torn or missing) the older kept
+  // one, with a one-line warning. Damage is detected before anything is restored (rl/checkpoint.h).
   void resumeFromCheckpoint() {
-    const nlohmann::json last = readJson(path("last_checkpoint.json"));
-    const std::string file = last.at("file").get<std::string>();
-    trainer_.loadCheckpoint(path(file));
-    if (trainer_.iteration() != last.at("iteration").get<std::int64_t>())
-      throw Error("'" + path("last_checkpoint.json") + "' and '" + file + "' disagree on the iteration");
-    best_.reward = last.at("best_reward").get<double>();
-    best_.iteration = last.at("best_iteration").get<int>();
+    std::vector<std::pair<std::string, std::string>> candidates;  // (checkpoint, its JSON), newest first
+    for (const auto& e : fs::directory_iterator(opt_.out_dir)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("checkpoint_", 0) == 0 && e.path().extension() == ".pt" && fs::exists(sidecar(n)))
+        candidates.push_back({n, sidecar(n)});
+    }
+    std::sort(candidates.rbegin(), candidates.rend());
+    if (fs::exists(path("last_checkpoint.json"))) {
+      try {
+        const std::string named = readJson(path("last_checkpoint.json")).at("file").get<std::string>();
+        candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                        [&](const auto& c) { return c.first == named; }),
+                         candidates.end());
+        candidates.insert(candidates.begin(), {named, path("last_checkpoint.json")});
+      } catch (const std::exception& e) {
+        warn("'" + path("last_checkpoint.json") + "' is unreadable (" + e.what() + ")");
+      }
+    }
+    std::string used, failed;
+    for (const auto& [file, json] : candidates) {
+      try {
+        const nlohmann::json meta = readJson(json);
+        trainer_.loadCheckpoint(path(file));
+        if (trainer_.iteration() != meta.at("iteration").get<std::int64_t>())
+          throw Error("'" + json + "' and '" + file + "' disagree on the iteration");
+        best_.reward = meta.at("best_reward").get<double>();
+        best_.iteration = meta.at("best_iteration").get<int>();
+        used = file;
+        break;
+      } catch (const std::exception& e) {
+        if (!failed.empty()) throw Error("cannot resume '" + opt_.out_dir + "': " + failed + "; " + e.what());
+        failed = e.what();
+      }
+    }
+    if (used.empty())
+      throw Error("cannot resume '" + opt_.out_dir + "': " + (failed.empty() ? "no checkpoint" : failed));
+    if (!failed.empty()) warn(failed + "; resuming from the previous checkpoint '" + used + "'");
     // Rows after the checkpoint belong to iterations that will now run again.
     std::ifstream in(path("train.csv"));
     std::string line, kept;
@@ -202,6 +236,7 @@ class Run {
       const int k = static_cast<int>(trainer_.iteration());
       if (opt_.stop_after >= 0 && k >= opt_.stop_after) break;
       const auto t0 = std::chrono::steady_clock::now();
+      status(k, "rollout");
       std::vector<Fragment> batch;
       if (server_) {
         batch = server_->collect(trainer_.policies(), static_cast<std::uint64_t>(k), k);
@@ -225,6 +260,7 @@ class Run {
         writeFileAtomically(path("best.json"), b.dump(2) + "\n");
       }
       const double lr_d = trainer_.decisionLearningRate(), lr_p = trainer_.priorityLearningRate();
+      status(k, "update");
       const UpdateStats u = trainer_.update(batch);
       trainer_.endIteration();
       const double iter_s = seconds(t0);
@@ -252,6 +288,7 @@ class Run {
         checkpoint();
     }
     if (trainer_.iteration() >= total) trainer_.policies().save(path("final_policy.pt"));
+    status(trainer_.iteration(), trainer_.iteration() >= total ? "done" : "stopped");
     return static_cast<int>(trainer_.iteration());
   }
 
@@ -266,11 +303,13 @@ class Run {
     const std::int64_t k = trainer_.iteration();
     std::ostringstream name;
     name << "checkpoint_" << std::setw(6) << std::setfill('0') << k << ".pt";
+    status(k, "checkpoint");
     trainer_.saveCheckpoint(path(name.str()));
     const nlohmann::json last = {{"file", name.str()},
                                  {"iteration", k},
                                  {"best_reward", best_.reward},
                                  {"best_iteration", best_.iteration}};
+    writeFileAtomically(sidecar(name.str()), last.dump(2) + "\n");
     writeFileAtomically(path("last_checkpoint.json"), last.dump(2) + "\n");
     // Keep the newest few: the one just written is named in last_checkpoint.json.
     std::vector<std::string> all;
@@ -279,7 +318,25 @@ class Run {
       if (n.rfind("checkpoint_", 0) == 0 && e.path().extension() == ".pt") all.push_back(n);
     }
     std::sort(all.begin(), all.end());
-    for (std::size_t i = 0; i + kCheckpointsKept < all.size(); ++i) fs::remove(path(all[i]));
+    for (std::size_t i = 0; i + kCheckpointsKept < all.size(); ++i) {
+      fs::remove(path(all[i]));
+      fs::remove(sidecar(all[i]));
+    }
+  }
+
+  // checkpoint_K.pt -> checkpoint_K.json: the iteration and the best so far when it was written.
+  std::string sidecar(const std::string& checkpoint) const {
+    return path(fs::path(checkpoint).replace_extension(".json").string());
+  }
+
+  // status.json: where the learner is (for monitoring, and the kill tests): the iteration and its phase.
+  void status(std::int64_t iteration, const char* phase) {
+    writeFileAtomically(path("status.json"),
+                        nlohmann::json{{"iteration", iteration}, {"phase", phase}, {"pid", ::getpid()}}.dump() + "\n");
+  }
+
+  void warn(const std::string& what) const {
+    (opt_.progress ? *opt_.progress : std::cerr) << "xpmarl-train: warning: " << what << "\n";
   }
 
   TrainConfig cfg_;
@@ -307,13 +364,24 @@ int startTraining(const TrainConfig& config, const TrainOptions& options) {
 }
 
 int resumeTraining(const TrainOptions& options) {
-  const std::string cfg_path = (fs::path(options.out_dir) / "config.json").string();
-  if (!fs::exists(fs::path(options.out_dir) / "last_checkpoint.json"))
-    throw Error("'" + options.out_dir + "' holds no checkpoint to resume from (no last_checkpoint.json)");
+  const fs::path dir(options.out_dir);
+  const std::string cfg_path = (dir / "config.json").string();
+  if (!fs::exists(cfg_path))
+    throw Error("'" + options.out_dir + "' holds no training run to resume (no config.json)");
   const TrainConfig config = loadTrainConfig(cfg_path);
   useTorchThreads(options.threads > 0 ? options.threads : config.torch_threads);
+  bool any_checkpoint = fs::exists(dir / "last_checkpoint.json");
+  for (const auto& e : fs::directory_iterator(dir))
+    any_checkpoint |= e.path().filename().string().rfind("checkpoint_", 0) == 0;
   Run run(config, options);
-  run.resumeFromCheckpoint();
+  if (any_checkpoint) {
+    run.resumeFromCheckpoint();
+  } else {  // killed before its first checkpoint: the run starts again from its saved config
+    if (options.progress)
+      *options.progress << "resuming '" << options.out_dir << "': no checkpoint yet, starting the run again\n";
+    for (const char* stale : {"best_policy.pt", "best.json", "final_policy.pt"}) fs::remove(dir / stale);
+    run.writeStartFiles();
+  }
   return run.loop();
 }
 
