@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/error.h"
+
 namespace xpmarl {
 namespace {
 
@@ -70,10 +72,17 @@ void expectFinite(const char* what, const std::vector<float>& v) {
 
 }  // namespace
 
+std::pair<std::string, std::string> splitHostPort(const std::string& s, const char* what) {
+  const auto colon = s.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == s.size())
+    throw Error(std::string(what) + ": expected ADDR:PORT, got '" + s + "'");
+  return {s.substr(0, colon), s.substr(colon + 1)};
+}
+
 FrameHeader decodeHeader(const std::uint8_t* h) {
   if (std::memcmp(h, kMagic, 4) != 0) throw ProtocolError("bad magic (not an xpmarl rollout frame)");
   const std::uint8_t type = h[4];
-  if (type < 1 || type > 5) throw ProtocolError("unknown message type " + std::to_string(type));
+  if (type < 1 || type > 7) throw ProtocolError("unknown message type " + std::to_string(type));
   std::uint32_t len;
   std::memcpy(&len, h + 5, 4);
   if (len > kMaxPayload)

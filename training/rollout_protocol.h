@@ -8,11 +8,14 @@
 //   Weights  learner -> worker  uint64 version, the policy file bytes (PolicySet::save)
 //   Task     learner -> worker  uint64 version, int32 iteration, int32 fragment index
 //   Fragment worker -> learner  an encoded Fragment (fragment.h), tagged with the version it was collected with
+//   Challenge learner -> peer   32 random bytes, the connection's first frame when the learner has a secret
+//   Response  peer -> learner   HMAC-SHA256 of the challenge (rollout_auth.h), the peer's first frame then
 // Every decoder checks sizes against the bytes present and the fragment's arrays against its shape and throws
 // ProtocolError with the reason; the learner then closes that connection and logs the reason.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "fragment.h"
 
@@ -26,7 +29,12 @@ inline constexpr std::uint32_t kProtocolVersion = 3;
 inline constexpr std::uint32_t kMaxPayload = 16u << 20;  // 16 MiB: a 128-step fragment is ~100 kB, weights ~0.3 MB
 inline constexpr std::size_t kFrameHeader = 9;
 
-enum class MessageType : std::uint8_t { Hello = 1, Config = 2, Weights = 3, Task = 4, Fragment = 5 };
+// Challenge (learner -> peer, the nonce) and Response (peer -> learner, the HMAC) open a connection when the
+// learner has a secret (rollout_auth.h).
+// "ADDR:PORT" -> (ADDR, PORT); throws Error naming `what` (the option) otherwise.
+std::pair<std::string, std::string> splitHostPort(const std::string& s, const char* what);
+
+enum class MessageType : std::uint8_t { Hello = 1, Config = 2, Weights = 3, Task = 4, Fragment = 5, Challenge = 6, Response = 7 };
 
 struct FrameHeader {
   MessageType type;

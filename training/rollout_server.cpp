@@ -23,6 +23,7 @@
 #include "env/xp_env.h"
 #include "fragment_collector.h"
 #include "rl/torch_policy.h"
+#include "rollout_auth.h"
 #include "rollout_protocol.h"
 
 namespace xpmarl {
@@ -32,22 +33,7 @@ namespace asio = boost::asio;
 using asio::ip::tcp;
 namespace fs = std::filesystem;
 
-std::pair<std::string, std::string> splitHostPort(const std::string& s, const char* what) {
-  const auto colon = s.rfind(':');
-  if (colon == std::string::npos || colon == 0 || colon + 1 == s.size())
-    throw Error(std::string(what) + ": expected ADDR:PORT, got '" + s + "'");
-  return {s.substr(0, colon), s.substr(colon + 1)};
-}
-
 void closeOnExec(int fd) { ::fcntl(fd, F_SETFD, ::fcntl(fd, F_GETFD) | FD_CLOEXEC); }
-
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (!in && !in.eof()) throw Error("cannot read '" + path + "'");
-  return ss.str();
-}
 
 struct Connection {
   explicit Connection(tcp::socket s) : socket(std::move(s)) {}
@@ -55,7 +41,9 @@ struct Connection {
   std::array<std::uint8_t, kFrameHeader> header{};
   std::string body;
   std::deque<std::string> out;
-  bool writing = false, open = true, hello = false;
+  bool writing = false, open = true, hello = false, authenticated = false;
+  std::string nonce;  // the challenge sent to it
+  std::chrono::steady_clock::time_point accepted = std::chrono::steady_clock::now();
   std::int64_t sent_version = -1;
   int task = -1;
   std::chrono::steady_clock::time_point task_started;
@@ -64,12 +52,15 @@ struct Connection {
 };
 using ConnPtr = std::shared_ptr<Connection>;
 
+constexpr std::uint32_t kMaxHandshakeFrame = 4096;  // a hello is 8 bytes, a handshake response 32
+
 }  // namespace
 
 struct RolloutServer::Impl {
   TrainConfig config;
   RolloutServerDef def;
   std::ostream* log;
+  std::string secret;  // empty: no handshake
   std::string config_frame;
   asio::io_context io;
   tcp::acceptor acceptor{io};
@@ -102,8 +93,18 @@ struct RolloutServer::Impl {
       boost::system::error_code e2;
       const auto ep = c->socket.remote_endpoint(e2);
       c->peer = e2 ? "?" : ep.address().to_string() + ":" + std::to_string(ep.port());
+      const auto waiting = std::count_if(conns.begin(), conns.end(), [](const ConnPtr& o) { return o->open && !o->hello; });
       conns.push_back(c);
-      readHeader(c);
+      if (waiting >= def.max_pending_handshakes) {
+        close(c, "too many connections waiting for their handshake (" + std::to_string(waiting) + ")");
+      } else {
+        c->authenticated = secret.empty();
+        if (!secret.empty()) {
+          c->nonce = randomNonce();
+          send(c, encodeFrame(MessageType::Challenge, c->nonce));
+        }
+        readHeader(c);
+      }
       startAccept();
     });
   }
@@ -117,6 +118,9 @@ struct RolloutServer::Impl {
       } catch (const ProtocolError& e) {
         return close(c, e.what());
       }
+      if (!c->hello && h.length > kMaxHandshakeFrame)
+        return close(c, "a first frame of " + std::to_string(h.length) + " bytes (at most " +
+                            std::to_string(kMaxHandshakeFrame) + " before the hello)");
       c->body.assign(h.length, '\0');
       asio::async_read(c->socket, asio::buffer(c->body), [this, c, h](const boost::system::error_code& ec2, std::size_t) {
         if (ec2) return close(c, "connection lost inside a frame (" + ec2.message() + ")");
@@ -128,7 +132,16 @@ struct RolloutServer::Impl {
 
   void handle(const ConnPtr& c, MessageType type) {
     try {
-      if (type == MessageType::Hello) {
+      if (!c->authenticated) {
+        if (type != MessageType::Response)
+          throw ProtocolError("the first frame is not the handshake response (type " +
+                              std::to_string(static_cast<int>(type)) + "; a worker without --secret-file?)");
+        if (!handshakeResponseMatches(secret, c->nonce, c->body))
+          throw ProtocolError("wrong handshake response (not the run's secret, or an answer to another challenge)");
+        c->authenticated = true;
+      } else if (type == MessageType::Response) {
+        throw ProtocolError("an unexpected handshake response");
+      } else if (type == MessageType::Hello) {
         if (c->hello) throw ProtocolError("a second hello");
         c->pid = decodeHello(c->body).pid;
         c->hello = true;
@@ -210,7 +223,11 @@ struct RolloutServer::Impl {
     const pid_t pid = ::fork();
     if (pid < 0) throw Error("cannot start a rollout worker (fork failed)");
     if (pid == 0) {
-      ::execl(def.program.c_str(), def.program.c_str(), "worker", "--learner", learner.c_str(), (char*)nullptr);
+      if (def.secret_file.empty())
+        ::execl(def.program.c_str(), def.program.c_str(), "worker", "--learner", learner.c_str(), (char*)nullptr);
+      else
+        ::execl(def.program.c_str(), def.program.c_str(), "worker", "--learner", learner.c_str(), "--secret-file",
+                def.secret_file.c_str(), (char*)nullptr);
       ::_exit(127);
     }
     children.insert(pid);
@@ -229,6 +246,18 @@ struct RolloutServer::Impl {
       spawn();
     }
     conns.erase(std::remove_if(conns.begin(), conns.end(), [](const ConnPtr& c) { return !c->open; }), conns.end());
+  }
+
+  // A connection that has not said hello within the handshake timeout is dropped.
+  void expireHandshakes() {
+    const auto now = std::chrono::steady_clock::now();
+    for (const ConnPtr& c : std::vector<ConnPtr>(conns))
+      if (c->open && !c->hello &&
+          std::chrono::duration<double>(now - c->accepted).count() > def.handshake_timeout_seconds) {
+        std::ostringstream reason;
+        reason << "no hello within the handshake timeout of " << def.handshake_timeout_seconds << " s";
+        close(c, reason.str());
+      }
   }
 
   // A connection that has held its task too long is dropped; a worker we started is killed, so reap()
@@ -252,6 +281,7 @@ struct RolloutServer::Impl {
     timer.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
       expireTasks();
+      expireHandshakes();
       reap();
       tick();
     });
@@ -265,6 +295,8 @@ RolloutServer::RolloutServer(const TrainConfig& config, const RolloutServerDef& 
   m.def = def;
   m.log = log;
   if (!(def.task_timeout_seconds > 0)) throw Error("--task-timeout: expected seconds > 0");
+  if (!(def.handshake_timeout_seconds > 0)) throw Error("--handshake-timeout: expected seconds > 0");
+  if (!def.secret_file.empty()) m.secret = readSecretFile(def.secret_file);
   m.config_frame = encodeFrame(MessageType::Config, toJson(config).dump());
   const auto [host, port] = splitHostPort(def.listen, "--listen");
   tcp::resolver resolver(m.io);
@@ -272,6 +304,9 @@ RolloutServer::RolloutServer(const TrainConfig& config, const RolloutServerDef& 
   const auto endpoints = resolver.resolve(host, port, ec);
   if (ec || endpoints.empty()) throw Error("--listen '" + def.listen + "': " + ec.message());
   const tcp::endpoint ep = *endpoints.begin();
+  if (m.secret.empty() && !isLoopbackAddress(ep.address().to_string()))
+    throw Error("--listen '" + def.listen + "': not a loopback address, so workers must prove they know the run's "
+                "secret: give --secret-file FILE (create one with: (umask 077; head -c 32 /dev/urandom | base64 > FILE))");
   m.acceptor.open(ep.protocol());
   m.acceptor.set_option(tcp::acceptor::reuse_address(true));
   m.acceptor.bind(ep, ec);
@@ -300,9 +335,7 @@ int RolloutServer::restarts() const { return impl_->restarts; }
 
 std::vector<Fragment> RolloutServer::collect(const PolicySet& policies, std::uint64_t version, int iteration) {
   Impl& m = *impl_;
-  const std::string path = (fs::path(m.def.scratch_dir) / "weights_for_workers.pt").string();
-  policies.save(path);
-  m.weights_frame = encodeFrame(MessageType::Weights, encodeWeights(version, readBytes(path)));
+  m.weights_frame = encodeFrame(MessageType::Weights, encodeWeights(version, policies.bytes()));
   m.version = version;
   m.iteration = iteration;
   const int fragments = m.config.fragmentsPerIteration();
@@ -323,79 +356,6 @@ std::vector<Fragment> RolloutServer::collect(const PolicySet& policies, std::uin
   out.reserve(fragments);
   for (auto& r : m.results) out.push_back(std::move(*r));
   return out;
-}
-
-int runRolloutWorker(const std::string& learner, std::ostream& log) {
-  const auto [host, port] = splitHostPort(learner, "--learner");
-  asio::io_context io;
-  tcp::socket socket(io);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  for (;;) {
-    boost::system::error_code ec;
-    tcp::resolver resolver(io);
-    const auto endpoints = resolver.resolve(host, port, ec);
-    if (!ec) asio::connect(socket, endpoints, ec);
-    if (!ec) break;
-    if (std::chrono::steady_clock::now() > deadline) {
-      log << "xpmarl-train worker: cannot connect to " << learner << ": " << ec.message() << "\n";
-      return 1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  socket.set_option(tcp::no_delay(true));
-  const std::string weights_file =
-      (fs::temp_directory_path() / ("xpmarl-worker-" + std::to_string(::getpid()) + ".pt")).string();
-  try {
-    asio::write(socket, asio::buffer(encodeFrame(MessageType::Hello, encodeHello({kProtocolVersion,
-                                                                                   static_cast<std::uint32_t>(::getpid())}))));
-    std::optional<TrainConfig> config;
-    std::unique_ptr<FragmentCollector> collector;
-    std::optional<PolicySet> policy;
-    std::uint64_t version = 0;
-    for (;;) {
-      std::array<std::uint8_t, kFrameHeader> header{};
-      boost::system::error_code ec;
-      asio::read(socket, asio::buffer(header), ec);
-      if (ec == asio::error::eof) return 0;  // the learner is done with us
-      if (ec) throw Error("reading from the learner: " + ec.message());
-      const FrameHeader h = decodeHeader(header.data());
-      std::string body(h.length, '\0');
-      asio::read(socket, asio::buffer(body));
-      if (h.type == MessageType::Config) {
-        nlohmann::json j;
-        try {
-          j = nlohmann::json::parse(body);
-        } catch (const nlohmann::json::exception& e) {
-          throw ProtocolError(std::string("config: not JSON (") + e.what() + ")");
-        }
-        config = trainConfigFromJson(j, "the learner's config");
-        useTorchThreads(1);
-        collector = std::make_unique<FragmentCollector>(*config);
-      } else if (h.type == MessageType::Weights) {
-        auto [v, bytes] = decodeWeights(body);
-        {
-          std::ofstream out(weights_file, std::ios::binary | std::ios::trunc);
-          out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-          if (!out) throw Error("cannot write '" + weights_file + "'");
-        }
-        policy.emplace(PolicySet::load(weights_file));
-        fs::remove(weights_file);
-        version = v;
-      } else if (h.type == MessageType::Task) {
-        const Task t = decodeTask(body);
-        if (!collector || !policy || t.version != version)
-          throw ProtocolError("a task for weights version " + std::to_string(t.version) + " this worker does not hold");
-        const Fragment f = collector->collect(*policy, version, t.iteration, t.index);
-        asio::write(socket, asio::buffer(encodeFrame(MessageType::Fragment, encodeFragment(f))));
-      } else {
-        throw ProtocolError("unexpected message type " + std::to_string(static_cast<int>(h.type)) + " from the learner");
-      }
-    }
-  } catch (const std::exception& e) {
-    log << "xpmarl-train worker " << ::getpid() << ": " << e.what() << "\n";
-    fs::remove(weights_file);
-    return 1;
-  }
 }
 
 }  // namespace xpmarl

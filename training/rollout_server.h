@@ -11,6 +11,12 @@
 // task_timeout_seconds (hung, stopped, or on a dead link) is treated as dropped: its connection is closed, a
 // started worker is killed (and so restarted), and the task goes back to the queue. Since a fragment is a pure function of the
 // weights and (seed, iteration, index) (train_config.h), the batch is the same whichever worker collects what.
+//
+// Who may connect (rollout_auth.h): on any address but loopback the learner needs a secret (secret_file) and
+// opens every connection with a challenge; a peer that answers wrongly, sends anything else first, or sends a
+// first frame over 4 KiB is closed with a logged reason before the learner reads another frame or sends it
+// anything. Every connection must say hello within handshake_timeout_seconds; at most max_pending_handshakes
+// connections wait for theirs at a time (more are closed at once), so silent peers cannot crowd out workers.
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -28,8 +34,10 @@ struct RolloutServerDef {
   std::string listen = "127.0.0.1:0";  // ADDR:PORT; port 0 picks a free one
   int workers = 2;                      // worker processes to start and keep alive (0: only remote ones)
   std::string program;                  // the xpmarl-train executable to start workers from
-  std::string scratch_dir;              // where the weights file is written for sending
   double task_timeout_seconds = 300;    // > 0; one fragment takes well under a second on this machine
+  std::string secret_file;              // empty: no handshake (loopback only)
+  double handshake_timeout_seconds = 10;
+  int max_pending_handshakes = 16;
 };
 
 class RolloutServer {
@@ -44,9 +52,5 @@ class RolloutServer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// `xpmarl-train worker --learner HOST:PORT`: connects (retrying for up to 60 s), then serves tasks until the
-// learner closes the connection. Returns the process exit code.
-int runRolloutWorker(const std::string& learner, std::ostream& log);
 
 }  // namespace xpmarl

@@ -12,14 +12,14 @@
 
 #include "core/error.h"
 #include "io/cli.h"
-#include "rollout_server.h"
+#include "rollout_worker.h"
 #include "train_config.h"
 #include "train_run.h"
 
 namespace {
 
 int train(int argc, char** argv) {
-  std::string config_path, out, resume, learner;
+  std::string config_path, out, resume, learner, worker_secret;
   xpmarl::TrainOptions options;
   options.progress = &std::cout;
   options.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -64,15 +64,29 @@ int train(int argc, char** argv) {
                  "and restarted) and the task is collected again")
       ->type_name("S")
       ->transform(xpmarl::numberAbove(0));
+  app.add_option("--secret-file", options.secret_file,
+                 "the run's shared secret (required with a --listen address beyond loopback): every connection must "
+                 "answer a challenge with it; not readable by others (create: (umask 077; head -c 32 /dev/urandom | "
+                 "base64 > FILE))")
+      ->type_name("FILE")
+      ->check(xpmarl::inputFile());
+  app.add_option("--handshake-timeout", options.handshake_timeout,
+                 "a new connection that has not said hello (after the challenge, with a secret) within S seconds is "
+                 "closed (default 10)")
+      ->type_name("S")
+      ->transform(xpmarl::numberAbove(0));
   CLI::App* worker = app.add_subcommand("worker", "a rollout worker: collects fragments for a learner until it is done");
   worker->add_option("--learner", learner, "the learner's --listen address")
       ->type_name("HOST:PORT")
       ->required()
       ->check(xpmarl::hostPort());
+  worker->add_option("--secret-file", worker_secret, "the learner's --secret-file (the same secret)")
+      ->type_name("FILE")
+      ->check(xpmarl::inputFile());
   app.require_subcommand(0, 1);
   if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;
 
-  if (worker->parsed()) return xpmarl::runRolloutWorker(learner, std::cerr);
+  if (worker->parsed()) return xpmarl::runRolloutWorker(learner, worker_secret, std::cerr);
   std::error_code self_ec;
   options.program = std::filesystem::read_symlink("/proc/self/exe", self_ec).string();
   if (self_ec) options.program = argv[0];

@@ -129,7 +129,8 @@ class Run {
       d.listen = options.listen.empty() ? "127.0.0.1:0" : options.listen;
       d.workers = options.workers;
       d.program = options.program;
-      d.scratch_dir = options.out_dir;
+      d.secret_file = options.secret_file;
+      d.handshake_timeout_seconds = options.handshake_timeout;
       d.task_timeout_seconds = options.task_timeout;
       server_ = std::make_unique<RolloutServer>(config, d, options.progress);
     }

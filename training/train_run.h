@@ -34,6 +34,8 @@ struct TrainOptions {
   std::string listen;                 // ADDR:PORT (default 127.0.0.1:0 when workers > 0)
   std::string program;                // this executable
   double task_timeout = 300;          // seconds a worker may hold one task (--task-timeout)
+  std::string secret_file;            // --secret-file: required to listen beyond loopback (rollout_auth.h)
+  double handshake_timeout = 10;      // seconds a new connection has to say hello (--handshake-timeout)
 };
 
 // Starts a new run in options.out_dir (created; must not hold a run already). Returns the iterations done.

@@ -84,8 +84,14 @@ PolicySet PolicySet::random(int decision_obs, bool with_priority, std::uint64_t 
 PolicySet PolicySet::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("policy file '" + path + "': cannot open it");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throw Error("policy file '" + path + "': the file is empty");
+  return fromBytes(bytes, path);
+}
+
+PolicySet PolicySet::fromBytes(const std::string& file_bytes, const std::string& path) {
+  const std::vector<char> bytes(file_bytes.begin(), file_bytes.end());
+  if (bytes.empty()) throw Error("policy file '" + path + "': no bytes");
   std::map<std::string, at::Tensor> tensors;
   try {
     const c10::IValue value = torch::pickle_load(bytes);
@@ -114,13 +120,15 @@ PolicySet PolicySet::load(const std::string& path) {
 
 PolicyShape PolicySet::shape() const { return {weights_->decision->obsDim(), !weights_->priority.is_empty()}; }
 
-void PolicySet::save(const std::string& path) const {
+std::string PolicySet::bytes() const {
   c10::Dict<std::string, at::Tensor> d;
   addActor(d, weights_->decision, "decision.");
   if (!weights_->priority.is_empty()) addActor(d, weights_->priority, "priority.");
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(d));
-  writeFileAtomically(path, std::string(bytes.begin(), bytes.end()));
+  return std::string(bytes.begin(), bytes.end());
 }
+
+void PolicySet::save(const std::string& path) const { writeFileAtomically(path, bytes()); }
 
 struct TorchDecisionPolicy::State {
   ActorNet actor{nullptr};

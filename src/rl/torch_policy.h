@@ -32,6 +32,9 @@ struct PolicyShape {
 class PolicySet {
  public:
   static PolicySet load(const std::string& path);
+  // The policy file's bytes (what save writes) and back; `name` stands for the file in error messages.
+  static PolicySet fromBytes(const std::string& bytes, const std::string& name);
+  std::string bytes() const;
   // Freshly initialised actors (LibTorch default init) from a seed: for --policy random, and training.
   static PolicySet random(int decision_obs, bool with_priority, std::uint64_t seed);
   PolicySet(PolicySet&&) noexcept;
