@@ -35,32 +35,35 @@ std::optional<Frame> readFrame(tcp::socket& socket) {
   boost::system::error_code ec;
   asio::read(socket, asio::buffer(header), ec);
   if (ec == asio::error::eof) return std::nullopt;
-  if (ec) throw Error("reading from the learner: " + ec.message());
+  if (ec) throw boost::system::system_error(ec);
   const FrameHeader h = decodeHeader(header.data());
   Frame f{h.type, std::string(h.length, '\0')};
   asio::read(socket, asio::buffer(f.body));
   return f;
 }
 
-}  // namespace
-
-int runRolloutWorker(const std::string& learner, const std::string& secret_file, std::ostream& log) {
+// One connection: connect (retrying until the deadline), the handshake, then tasks until the learner is done
+// (true) or the connection is lost (false: the caller connects again).
+bool serve(const std::string& host, const std::string& port, const std::string& learner, const std::string& secret,
+           std::chrono::steady_clock::time_point deadline, std::ostream& log) {
+  asio::io_context io;
+  tcp::socket socket(io);
+  for (;;) {
+    boost::system::error_code ec;
+    tcp::resolver resolver(io);
+    const auto endpoints = resolver.resolve(host, port, ec);
+    if (!ec) asio::connect(socket, endpoints, ec);
+    if (!ec) break;
+    if (std::chrono::steady_clock::now() > deadline) throw Error("cannot connect to " + learner + ": " + ec.message());
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  socket.set_option(tcp::no_delay(true));
+  std::optional<TrainConfig> config;
+  std::unique_ptr<FragmentCollector> collector;
+  std::optional<PolicySet> policy;
+  std::uint64_t version = 0;
+  bool said_hello = false;
   try {
-    const std::string secret = secret_file.empty() ? "" : readSecretFile(secret_file);
-    const auto [host, port] = splitHostPort(learner, "--learner");
-    asio::io_context io;
-    tcp::socket socket(io);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    for (;;) {
-      boost::system::error_code ec;
-      tcp::resolver resolver(io);
-      const auto endpoints = resolver.resolve(host, port, ec);
-      if (!ec) asio::connect(socket, endpoints, ec);
-      if (!ec) break;
-      if (std::chrono::steady_clock::now() > deadline) throw Error("cannot connect to " + learner + ": " + ec.message());
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    }
-    socket.set_option(tcp::no_delay(true));
     if (!secret.empty()) {
       const std::optional<Frame> challenge = readFrame(socket);
       if (!challenge) throw Error("the learner closed the connection before its challenge");
@@ -70,13 +73,13 @@ int runRolloutWorker(const std::string& learner, const std::string& secret_file,
     }
     asio::write(socket, asio::buffer(encodeFrame(
                             MessageType::Hello, encodeHello({kProtocolVersion, static_cast<std::uint32_t>(::getpid())}))));
-    std::optional<TrainConfig> config;
-    std::unique_ptr<FragmentCollector> collector;
-    std::optional<PolicySet> policy;
-    std::uint64_t version = 0;
+    said_hello = true;
     for (;;) {
       const std::optional<Frame> f = readFrame(socket);
-      if (!f) return 0;  // the learner is done with us (or refused us: its log says why)
+      if (!f && !config)
+        throw Error("the learner closed the connection before sending its config (a wrong --secret-file? the "
+                    "learner's log says why)");
+      if (!f) return true;  // the learner is done with us
       if (f->type == MessageType::Config) {
         nlohmann::json j;
         try {
@@ -102,6 +105,25 @@ int runRolloutWorker(const std::string& learner, const std::string& secret_file,
       } else {
         throw ProtocolError("unexpected message type " + std::to_string(static_cast<int>(f->type)) + " from the learner");
       }
+    }
+  } catch (const boost::system::system_error& e) {
+    // The link failed under an established session (reset, broken pipe): the learner has put our task back;
+    // connect again. Failing before the hello is the learner refusing us: not worth retrying.
+    if (!said_hello) throw Error("the learner closed the connection during the handshake (" + std::string(e.what()) + ")");
+    log << "xpmarl-train worker " << ::getpid() << ": lost the learner (" << e.what() << "); connecting again\n";
+    return false;
+  }
+}
+
+}  // namespace
+
+int runRolloutWorker(const std::string& learner, const std::string& secret_file, std::ostream& log) {
+  try {
+    const std::string secret = secret_file.empty() ? "" : readSecretFile(secret_file);
+    const auto [host, port] = splitHostPort(learner, "--learner");
+    for (;;) {
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+      if (serve(host, port, learner, secret, deadline, log)) return 0;
     }
   } catch (const std::exception& e) {
     log << "xpmarl-train worker " << ::getpid() << ": " << e.what() << "\n";
