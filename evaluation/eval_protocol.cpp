@@ -210,17 +210,17 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
 
 std::string evalMarkdown(const nlohmann::json& report) {
   std::string md =
-      "| model | CR A-A (%) | CR A-L (%) | CR total (%) | rel. avg. speed (%) | CD (%) | CD, reference's definition (%) "
-      "| learned |\n"
-      "|---|---|---|---|---|---|---|---|\n";
+      "| model | CR A-A (%) | CR A-L (%) | CR total (%) | CR A-V (%) | rel. avg. speed (%) | CD (%) "
+      "| CD, reference's definition (%) | learned |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : report.at("models")) {
     auto median = [&](const char* key) { return e.at(key).at("median").get<double>(); };
     char row[1024];
     const std::string label =
         e.at("model").get<std::string>() + (e.value("slots_zeroed", false) ? " (action slots held at 0)" : "");
-    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %s |\n", label.c_str(),
-                  median("collision_rate_agent_agent"),
-                  median("collision_rate_agent_lane"), median("collision_rate_total"),
+    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %s |\n", label.c_str(),
+                  median("collision_rate_agent_agent"), median("collision_rate_agent_lane"),
+                  median("collision_rate_total"), median("collision_rate_agent_vehicle"),
                   median("relative_average_speed"), median("centerline_deviation"),
                   median("centerline_deviation_reference"), e.at("learned_policy").get<bool>() ? "yes" : "no");
     md += row;
