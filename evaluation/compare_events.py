@@ -18,6 +18,7 @@ import collections
 import csv
 import json
 import math
+import os
 import sys
 
 FRAMES = 4096
@@ -26,6 +27,13 @@ FRAMES = 4096
 def fail(msg):
     print(f"compare_events: {msg}", file=sys.stderr)
     sys.exit(2)
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse's usage block on a bad argument would break the one-line error contract."""
+
+    def error(self, message):
+        fail(message + " (see --help)")
 
 
 def read_rows(path):
@@ -113,7 +121,7 @@ def report(name, al_steps, aa_steps, al, steps):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = OneLineParser(description=__doc__.split("\n")[0])
     ap.add_argument("--ours", nargs="*", default=[], help="xpmarl-sumo --events-output CSV files (pooled)")
     ap.add_argument("--steps", type=int, default=0, help="env-steps of --ours (default: from the files)")
     ap.add_argument("--reference", help="the reference's events_ref_*.csv")
@@ -130,8 +138,12 @@ def main():
         al_steps, aa_steps, al = summarize_reference(a.reference)
         result["reference"] = report("reference", al_steps, aa_steps, al, a.reference_steps)
     if a.json:
-        with open(a.json, "w") as f:
-            json.dump(result, f, indent=1)
+        try:  # whole or not at all
+            with open(a.json + ".tmp", "w") as f:
+                json.dump(result, f, indent=1)
+            os.replace(a.json + ".tmp", a.json)
+        except OSError as e:
+            fail(f"--json '{a.json}': cannot write it ({e.strerror})")
 
 
 if __name__ == "__main__":

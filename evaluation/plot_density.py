@@ -10,6 +10,7 @@ Needs Debian's python3-matplotlib.
 """
 import argparse
 import json
+import os
 import sys
 
 
@@ -18,8 +19,15 @@ def fail(message):
     sys.exit(2)
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """argparse's usage block on a bad argument would break the one-line error contract."""
+
+    def error(self, message):
+        fail(message + " (see --help)")
+
+
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = OneLineParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", required=True)
     p.add_argument("--metric", default="collision_rate_total")
     p.add_argument("--models", help="only these model names (comma-separated)")
@@ -28,20 +36,29 @@ def main():
     a = p.parse_args()
     lines = {}  # "family model" -> {agents: (median, low, high, seeds)}
     for spec in a.points:
+        key, _, path = spec.partition("=")
+        family, _, agents = key.partition(":")
+        if not path or not family or not agents.isdigit() or int(agents) < 1:
+            fail(f"'{spec}': expected FAMILY:AGENTS=STATS.json with AGENTS a positive integer")
+        agents = int(agents)
         try:
-            key, path = spec.split("=", 1)
-            family, agents = key.split(":", 1)
-            agents = int(agents)
             with open(path) as f:
                 stats = json.load(f)
+        except OSError as e:
+            fail(f"'{spec}': {e.strerror}: '{path}'")
+        except ValueError as e:
+            fail(f"'{spec}': '{path}' is not JSON ({e})")
+        try:
             for m in stats["models"]:
                 if a.models and m["model"] not in a.models.split(","):
                     continue
                 v = m[a.metric]
                 lines.setdefault(f"{family} {m['model']}", {})[agents] = (v["median"], v["ci95"][0], v["ci95"][1],
                                                                          len(m["seeds"]))
-        except (ValueError, OSError, KeyError, TypeError) as e:
-            fail(f"'{spec}': {e}")
+        except (KeyError, TypeError, IndexError) as e:
+            fail(f"'{spec}': '{path}' is not an xpmarl-seed-stats --json report with '{a.metric}' (at {e!r})")
+    if not lines:
+        fail("no model to draw (check --models and the stats files)")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -57,7 +74,11 @@ def main():
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=120)
+    try:  # written whole or not at all
+        fig.savefig(a.out + ".tmp.png", dpi=120)
+        os.replace(a.out + ".tmp.png", a.out)
+    except OSError as e:
+        fail(f"--out '{a.out}': cannot write it ({e.strerror})")
     counts = sorted({x for pts in lines.values() for x in pts})
     print(f"| model ({a.metric} %, median [95 % CI]) \\ {a.xlabel} | " + " | ".join(f"{n}" for n in counts) + " |")
     print("|---" * (len(counts) + 1) + "|")

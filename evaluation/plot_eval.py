@@ -19,6 +19,8 @@ marker is then the median over seeds of each seed's protocol median (docs/RESULT
 import argparse
 import csv
 import json
+import math
+import os
 import statistics
 import sys
 
@@ -33,6 +35,13 @@ METRICS = [
 def fail(message):
     print(f"plot_eval.py: error: {message}", file=sys.stderr)
     sys.exit(2)
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse's usage block on a bad argument would break the one-line error contract."""
+
+    def error(self, message):
+        fail(message + " (see --help)")
 
 
 def protocol_median(values):
@@ -74,9 +83,18 @@ def read_runs(spec, group_seeds, models):
         fail(f"--runs '{path}': {e}")
     if not rows:
         fail(f"--runs '{path}': no runs")
-    for row in rows:
+    for line, row in enumerate(rows, start=2):
         if "model" not in row:
             fail(f"--runs '{path}': no 'model' column (not an xpmarl-eval --runs-output CSV)")
+        for key, _ in METRICS:
+            try:
+                row[key] = float(row[key])
+            except KeyError:
+                fail(f"--runs '{path}': no '{key}' column (not an xpmarl-eval --runs-output CSV)")
+            except (TypeError, ValueError):
+                fail(f"--runs '{path}': line {line}: '{key}' is not a number ({row[key]!r})")
+            if not math.isfinite(row[key]):
+                fail(f"--runs '{path}': line {line}: '{key}' is not finite")
         label = row["model"].split(":", 1)[0] if group_seeds else row["model"]
         if prefix:
             label = f"{prefix} {label}"
@@ -90,7 +108,7 @@ def reference_for(reference, label):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = OneLineParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--runs", action="append", help="xpmarl-eval --runs-output CSV, [PREFIX=]FILE (repeatable)")
     parser.add_argument("--group-seeds", action="store_true", help="one violin per model NAME over all its seeds")
     parser.add_argument("--out", help="directory for the PNG files (created if needed)")
@@ -108,20 +126,25 @@ def main():
         return
     if not args.runs or not args.out:
         fail("--runs and --out are required")
-    import os
-    os.makedirs(args.out, exist_ok=True)
     models = {}
     for spec in args.runs:
         read_runs(spec, args.group_seeds, models)
     labels = list(models)
+    # The folder only once every input has been read, so a bad input leaves nothing behind.
+    try:
+        os.makedirs(args.out, exist_ok=True)
+    except OSError as e:
+        fail(f"--out '{args.out}': {e.strerror}")
+    if not os.access(args.out, os.W_OK):
+        fail(f"--out '{args.out}': not writable")
     for key, title in METRICS:
-        values = [[float(r[key]) for seed in models[m].values() for r in seed] for m in labels]
+        values = [[r[key] for seed in models[m].values() for r in seed] for m in labels]
         fig, ax = plt.subplots(figsize=(max(4.0, 1.6 * len(labels) + 1.5), 4.0))
         positions = list(range(1, len(labels) + 1))
         parts = ax.violinplot(values, positions=positions, showextrema=False)
         for body in parts["bodies"]:
             body.set_alpha(0.45)
-        medians = [statistics.median([protocol_median([float(r[key]) for r in seed]) for seed in models[m].values()])
+        medians = [statistics.median([protocol_median([r[key] for r in seed]) for seed in models[m].values()])
                    for m in labels]
         ax.scatter(positions, medians, marker="_", s=600, color="black", zorder=3,
                    label="median over seeds of the protocol median" if args.group_seeds
@@ -140,7 +163,12 @@ def main():
         ax.set_title(f"{title}, {per_seed} runs per policy", fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
-        fig.savefig(os.path.join(args.out, f"{key}.png"), dpi=120)
+        target = os.path.join(args.out, f"{key}.png")
+        try:  # written whole or not at all
+            fig.savefig(target + ".tmp.png", dpi=120)
+            os.replace(target + ".tmp.png", target)
+        except OSError as e:
+            fail(f"--out '{args.out}': cannot write {key}.png ({e.strerror})")
         plt.close(fig)
 
 

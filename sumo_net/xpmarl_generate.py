@@ -78,6 +78,16 @@ def positive(kind):
     return check
 
 
+def seed_number(text):
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not an integer")
+    if not 0 <= v < 2**31 - 2:  # netgenerate and randomTrips take 32-bit seeds; randomTrips gets seed + 2
+        raise argparse.ArgumentTypeError(f"'{text}' must be in 0 .. 2147483644")
+    return v
+
+
 def non_negative(text):
     try:
         v = float(text)
@@ -94,7 +104,7 @@ def parse_args(argv):
     p.add_argument("--type", choices=("grid", "spider", "random"), required=True, help="netgenerate's network type")
     p.add_argument("--out", required=True, help="output directory (created)")
     p.add_argument("--name", help="file name stem (default: the type)")
-    p.add_argument("--seed", type=int, default=0, help="seed of netgenerate, randomTrips and the CAV routes")
+    p.add_argument("--seed", type=seed_number, default=0, help="seed of netgenerate, randomTrips and the CAV routes")
     p.add_argument("--size", type=positive(int), default=4,
                    help="grid: junctions per side; spider: circles; random: 10 x size iterations (default 4)")
     p.add_argument("--spacing", type=positive(float), default=2.5, help="junction spacing in m (default 2.5)")

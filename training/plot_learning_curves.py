@@ -14,6 +14,7 @@ one per reference: the numbers of docs/TRAINING-PARITY.md.
 import argparse
 import csv
 import json
+import os
 import sys
 
 import matplotlib
@@ -25,6 +26,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 def fail(msg):
     print(f"plot_learning_curves: error: {msg}", file=sys.stderr)
     sys.exit(2)
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse's usage block on a bad argument would break the one-line error contract."""
+
+    def error(self, message):
+        fail(message + " (see --help)")
 
 
 def read_csv(path):
@@ -62,7 +70,7 @@ def split(spec):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = OneLineParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", default="models/learning_curves.png")
     p.add_argument("--smooth", type=int, default=5, help="moving-average window in iterations (default 5)")
     p.add_argument("--reference", action="append", default=[], help="LABEL=DATA_JSON of a SigmaRL run")
@@ -108,13 +116,27 @@ def main():
     ax_c.set_xlabel("iteration")
     ax_c.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=110)
+    # Each output whole or not at all, and neither when one of them cannot be written.
+    if a.table:
+        try:
+            with open(a.table + ".tmp", "w") as out:
+                out.write(table_text(columns))
+        except OSError as e:
+            fail(f"--table '{a.table}': cannot write it ({e.strerror})")
+    try:
+        fig.savefig(a.out + ".tmp.png", dpi=110)
+        os.replace(a.out + ".tmp.png", a.out)
+    except OSError as e:
+        if a.table:
+            os.remove(a.table + ".tmp")
+        fail(f"--out '{a.out}': cannot write it ({e.strerror})")
     print(f"wrote {a.out}")
     if a.table:
-        write_table(a.table, columns)
+        os.replace(a.table + ".tmp", a.table)
+        print(f"wrote {a.table}")
 
 
-def write_table(path, columns):
+def table_text(columns):
     def mean(v, lo, hi):
         w = v[lo:hi + 1]
         return f"{sum(w) / len(w):.2f}" if len(w) == hi - lo + 1 else "-"
@@ -129,9 +151,7 @@ def write_table(path, columns):
     lines = ["| mean episode reward | " + " | ".join(n for n, _ in columns) + " |",
              "|---" * (len(columns) + 1) + "|"]
     lines += [f"| {name} | " + " | ".join(f(v) for _, v in columns) + " |" for name, f in rows]
-    with open(path, "w") as out:
-        out.write("\n".join(lines) + "\n")
-    print(f"wrote {path}")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":

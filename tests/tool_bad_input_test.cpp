@@ -1,0 +1,182 @@
+// Bad input for the newer programs and scripts (issue 19): xpmarl-generate, xpmarl-seed-stats,
+// training/import_sigmarl.py, training/plot_learning_curves.py, evaluation/plot_eval.py, plot_density.py,
+// compare_events.py and xpmarl-eval --scenario on a generated folder. Each case: exit code 2, one line on
+// stderr that starts with the program's prefix, and no output left behind.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPython = "/usr/bin/python3";
+const std::string kSource = XPMARL_SOURCE_DIR;
+const std::string kBinary = XPMARL_BINARY_DIR;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Case {
+  std::string args;    // after the program
+  std::string output;  // a path that must not exist afterwards ("" for none)
+  std::string says;    // a piece of the one line
+};
+
+class ToolBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("xpmarl_bad_input_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    write("garbage.txt", "this is not what the program reads\n");
+    write("truncated.json", "{\"models\": [");
+    write("list.json", "[1, 2, 3]\n");
+    write("nonnumeric.csv", "model,seed,steps,collision_rate_total,relative_average_speed,centerline_deviation,"
+                            "centerline_deviation_reference\nm1,0,10,abc,1,1,1\n");
+    write("badtrain.csv", "iteration,frames\n0,abc\n");
+    write("nocolumn.csv", "model,seed\nm1,0\n");
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+
+  // Runs `program args` in dir_ for every case and checks the contract.
+  void expectAll(const std::string& program, const std::string& prefix, const std::vector<Case>& cases) {
+    ASSERT_GE(cases.size(), 5u) << "at least five kinds of bad input";
+    for (const Case& c : cases) {
+      const fs::path err = dir_ / "stderr.txt";
+      const std::string cmd = "cd '" + dir_.string() + "' && " + program + " " + c.args + " > /dev/null 2> '" +
+                              err.string() + "'";
+      const int rc = std::system(cmd.c_str());
+      const std::string text = read(err);
+      EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 2) << c.args << ": exit " << WEXITSTATUS(rc) << "\n" << text;
+      EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << c.args << ":\n" << text;
+      EXPECT_EQ(text.rfind(prefix, 0), 0u) << c.args << ":\n" << text;
+      EXPECT_NE(text.find(c.says), std::string::npos) << c.args << ": expected '" << c.says << "' in\n" << text;
+      if (!c.output.empty()) {
+        EXPECT_FALSE(fs::exists(dir_ / c.output) || fs::exists(dir_ / (c.output + ".tmp")))
+            << c.args << ": left '" << c.output << "' behind";
+      }
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ToolBadInput, PlotEval) {
+  const std::string runs = kSource + "/docs/results/eval_mode.csv";
+  expectAll(kPython + " " + kSource + "/evaluation/plot_eval.py", "plot_eval.py: error: ",
+            {{"--runs missing.csv --out figs", "figs", "No such file"},
+             {"--runs garbage.txt --out figs", "figs", "no runs"},
+             {"--runs nocolumn.csv --out figs", "figs", "no 'collision_rate_total' column"},
+             {"--runs nonnumeric.csv --out figs", "figs", "line 2: 'collision_rate_total' is not a number"},
+             {"--runs " + runs + " --out figs --reference-medians list.json", "figs", "expected a JSON object"},
+             {"--runs " + runs + " --out figs --reference-medians truncated.json", "figs", "truncated.json"},
+             {"--runs " + runs + " --out /proc/figs", "", "--out '/proc/figs'"},
+             {"--runs " + runs + " --out figs --bogus", "figs", "unrecognized arguments: --bogus"}});
+}
+
+TEST_F(ToolBadInput, PlotDensity) {
+  const std::string stats = kSource + "/docs/results/stats/stats_ours_a30.json";
+  expectAll(kPython + " " + kSource + "/evaluation/plot_density.py", "plot_density.py: error: ",
+            {{"--out d.png ours:30=missing.json", "d.png", "No such file"},
+             {"--out d.png ours:30=truncated.json", "d.png", "is not JSON"},
+             {"--out d.png ours:30=list.json", "d.png", "not an xpmarl-seed-stats --json report"},
+             {"--out d.png ours30=" + stats, "d.png", "expected FAMILY:AGENTS=STATS.json"},
+             {"--out d.png ours:-3=" + stats, "d.png", "AGENTS a positive integer"},
+             {"--out /proc/d.png ours:30=" + stats, "", "--out '/proc/d.png'"},
+             {"--out d.png --models nobody ours:30=" + stats, "d.png", "no model to draw"}});
+}
+
+TEST_F(ToolBadInput, CompareEvents) {
+  expectAll(kPython + " " + kSource + "/evaluation/compare_events.py", "compare_events: ",
+            {{"--ours missing.csv", "", "No such file"},
+             {"--ours garbage.txt", "", "garbage.txt"},
+             {"--ours list.json", "", "list.json"},
+             {"--ours garbage.txt --steps abc", "", "argument --steps"},
+             {"--json", "", "argument --json"},
+             {"--frobnicate", "", "unrecognized arguments"}});
+}
+
+TEST_F(ToolBadInput, PlotLearningCurves) {
+  const std::string train = kSource + "/models/seeds/m1_s0_train.csv";
+  expectAll(kPython + " " + kSource + "/training/plot_learning_curves.py", "plot_learning_curves: error: ",
+            {{"--out c.png M1=missing.csv", "c.png", "No such file"},
+             {"--out c.png M1=badtrain.csv", "c.png", "not an xpmarl-train train.csv"},
+             {"--out c.png M1=" + train + " --reference M1=truncated.json", "c.png", "not a SigmaRL reward*_data.json"},
+             {"--out c.png M1=" + train + " --smooth abc", "c.png", "argument --smooth"},
+             {"--out /proc/c.png M1=" + train, "", "--out '/proc/c.png'"},
+             {"--out c.png --table /proc/t.md M1=" + train, "c.png", "--table '/proc/t.md'"}});
+}
+
+TEST_F(ToolBadInput, ImportSigmarl) {
+  fs::create_directories(dir_ / "garbage_pth");
+  write("garbage_pth/reward1.00_policy.pth", "not a torch file\n");
+  fs::create_directories(dir_ / "empty");
+  expectAll(kPython + " " + kSource + "/training/import_sigmarl.py", "import_sigmarl: error: ",
+            {{"--folder missing --model m1 --out p.pt", "p.pt", "no such folder"},
+             {"--folder empty --model m1 --out p.pt", "p.pt", "no reward<R>_policy.pth"},
+             {"--folder garbage_pth --model m2 --out p.pt", "p.pt", "not a readable torch state dict"},
+             {"--folder garbage_pth --model m9 --out p.pt", "p.pt", "invalid choice: 'm9'"},
+             {"--folder garbage_pth --model m2 --checkpoint latest --out p.pt", "p.pt", "invalid choice: 'latest'"},
+             {"--folder garbage_pth --model m2", "", "--out"}});
+}
+
+TEST_F(ToolBadInput, XpmarlGenerate) {
+  expectAll(kBinary + "/xpmarl-generate", "xpmarl-generate: error: ",
+            {{"--type hexagon --out g", "g", "invalid choice"},
+             {"--type grid --out g --seed -5", "g", "--seed: '-5' must be in"},
+             {"--type grid --out g --spacing abc", "g", "--spacing: 'abc' is not a float"},
+             {"--type grid --out g --vehicles-per-km -1", "g", "must be >= 0"},
+             {"--type grid --out g --lanes 0", "g", "--lanes"},
+             {"--type grid --out /proc/g", "", "/proc/g"}});
+}
+
+TEST_F(ToolBadInput, XpmarlSeedStats) {
+  expectAll(kBinary + "/xpmarl-seed-stats", "xpmarl-seed-stats: error: ",
+            {{"missing.json", "", "missing.json"},
+             {"truncated.json", "", "not JSON"},
+             {"list.json", "", "not an xpmarl-eval report"},
+             {"garbage.txt", "", "not JSON"},
+             {kSource + "/docs/results/eval_mode.json --replicates 5", "", "--replicates"},
+             {kSource + "/docs/results/eval_mode.json --baseline nobody", "", "--baseline nobody"}});
+}
+
+TEST_F(ToolBadInput, XpmarlEvalOnABrokenGeneratedFolder) {
+  // A generated scenario folder whose files went missing or were edited by hand.
+  const std::string net = kSource + "/sumo_net/cpm.net.xml", routes = kSource + "/sumo_net/cpm_loops.rou.xml";
+  write("no_net.json", R"({"name": "g", "net": "grid.net.xml", "routes": [")" + routes + R"("], "agents": 4,
+                           "episode_steps": 100})");
+  write("wrong_type.json", R"({"name": "g", "net": 7, "routes": [")" + routes + R"("], "agents": 4,
+                               "episode_steps": 100})");
+  write("range.json", R"({"name": "g", "net": ")" + net + R"(", "routes": [")" + routes + R"("], "agents": -2,
+                          "episode_steps": 100})");
+  write("rules.json", R"({"name": "g", "net": ")" + net + R"(", "routes": [")" + routes + R"("], "agents": 4,
+                          "episode_steps": 100, "rules": "anything goes"})");
+  expectAll(kBinary + "/xpmarl-eval --controller rule --runs 3 --quiet --metrics-output r.json", "xpmarl-eval: error: ",
+            {{"--scenario no_net.json", "r.json", "grid.net.xml"},
+             {"--scenario wrong_type.json", "r.json", "wrong_type.json"},
+             {"--scenario range.json", "r.json", "agents"},
+             {"--scenario rules.json", "r.json", "rules"},
+             {"--scenario truncated.json", "r.json", "not valid JSON"},
+             {"--scenario missing_folder/grid.json", "r.json", "missing_folder/grid.json"}});
+}
+
+}  // namespace
