@@ -21,18 +21,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "train_program.h"
+
 namespace {
+
+using xpmarl::test::kTrain;
+using xpmarl::test::readFile;
 
 namespace fs = std::filesystem;
 
-const std::string kTrain = XPMARL_BINARY_DIR "/xpmarl-train";
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 bool sh(const std::string& cmd) {
   const int rc = std::system((cmd + " > /dev/null 2>&1").c_str());
@@ -40,20 +37,9 @@ bool sh(const std::string& cmd) {
 }
 
 pid_t start(const std::string& netns, const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<std::string> all{"ip", "netns", "exec", netns, kTrain};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execvp("ip", argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  std::vector<std::string> all{"ip", "netns", "exec", netns, kTrain};
+  all.insert(all.end(), args.begin(), args.end());
+  return xpmarl::test::startProgram(all, log);
 }
 
 class RemoteWorkers : public ::testing::Test {
@@ -86,7 +72,7 @@ class RemoteWorkers : public ::testing::Test {
     const int rc = std::system((kTrain + " --workers 0 --config " + cfg_.string() + " --out " + local_.string() +
                                 " > " + (base_ / "local.log").string() + " 2>&1")
                                    .c_str());
-    ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << read(base_ / "local.log");
+    ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << readFile(base_ / "local.log");
   }
   void TearDown() override {
     if (!made_) return;
@@ -111,7 +97,7 @@ class RemoteWorkers : public ::testing::Test {
     if (down_seconds > 0) {
       for (int i = 0; i < 6000; ++i) {  // until the learner collects iteration 1 (status.json, not a sleep)
         try {
-          const nlohmann::json s = nlohmann::json::parse(read(out / "status.json"));
+          const nlohmann::json s = nlohmann::json::parse(readFile(out / "status.json"));
           if (s.at("iteration") == 1 && s.at("phase") == "rollout") break;
         } catch (const std::exception&) {
         }
@@ -123,7 +109,7 @@ class RemoteWorkers : public ::testing::Test {
     }
     int status = 0;
     ::waitpid(learner, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(log);
     for (pid_t w : workers) ::waitpid(w, nullptr, 0);
     return out;
   }
@@ -135,16 +121,16 @@ class RemoteWorkers : public ::testing::Test {
 
 TEST_F(RemoteWorkers, OnAnotherHostGiveTheWeightsOfLocalCollection) {
   const fs::path out = runRemote("remote", 0);
-  EXPECT_TRUE(read(out / "final_policy.pt") == read(local_ / "final_policy.pt")) << "remote workers changed the weights";
-  EXPECT_NE(read(base_ / "remote.log").find("connected from 198.18.0.2:"), std::string::npos) << read(base_ / "remote.log");
+  EXPECT_TRUE(readFile(out / "final_policy.pt") == readFile(local_ / "final_policy.pt")) << "remote workers changed the weights";
+  EXPECT_NE(readFile(base_ / "remote.log").find("connected from 198.18.0.2:"), std::string::npos) << readFile(base_ / "remote.log");
 }
 
 TEST_F(RemoteWorkers, ALinkCutMidRunRequeuesTheTasksAndTrainingGoesOn) {
   const fs::path out = runRemote("cut", 4.0);
-  const std::string log = read(base_ / "cut.log");
+  const std::string log = readFile(base_ / "cut.log");
   EXPECT_NE(log.find("no fragment within the task timeout"), std::string::npos) << log;
   EXPECT_NE(log.find("goes back to the queue"), std::string::npos) << log;
-  EXPECT_TRUE(read(out / "final_policy.pt") == read(local_ / "final_policy.pt")) << "the cut changed the weights";
+  EXPECT_TRUE(readFile(out / "final_policy.pt") == readFile(local_ / "final_policy.pt")) << "the cut changed the weights";
 }
 
 }  // namespace

@@ -27,25 +27,18 @@
 #include "rollout_auth.h"
 #include "rollout_protocol.h"
 
+#include "train_program.h"
+
 namespace xpmarl {
 namespace {
 
+using xpmarl::test::kTrain;
+using xpmarl::test::readFile;
+using xpmarl::test::runTrain;
+
 namespace fs = std::filesystem;
 
-const std::string kTrain = XPMARL_BINARY_DIR "/xpmarl-train";
 const std::string kSecret = "the run's secret: 0123456789abcdef";
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int runToEnd(const std::string& args, const fs::path& log) {
-  const int rc = std::system((kTrain + " " + args + " > '" + log.string() + "' 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 int connectTo(int port) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -112,40 +105,35 @@ TEST(RolloutStrangers, AreClosedWithAReasonAndTheRunGoesOnUnharmed) {
     "torch_threads": 1, "checkpoint_every": 100, "ppo": {"iterations": 6, "epochs": 2, "minibatch": 256}})";
 
   // Refused before anything starts: beyond loopback without a secret, and a secret others can read.
-  EXPECT_EQ(runToEnd("--workers 1 --listen 0.0.0.0:0 --config " + cfg.string() + " --out " + (base / "x").string(),
+  EXPECT_EQ(runTrain("--workers 1 --listen 0.0.0.0:0 --config " + cfg.string() + " --out " + (base / "x").string(),
                      base / "x.log"),
             2);
-  EXPECT_NE(read(base / "x.log").find("not a loopback address"), std::string::npos) << read(base / "x.log");
-  EXPECT_NE(read(base / "x.log").find("--secret-file"), std::string::npos);
-  EXPECT_EQ(runToEnd("--workers 1 --secret-file " + open_secret.string() + " --config " + cfg.string() + " --out " +
+  EXPECT_NE(readFile(base / "x.log").find("not a loopback address"), std::string::npos) << readFile(base / "x.log");
+  EXPECT_NE(readFile(base / "x.log").find("--secret-file"), std::string::npos);
+  EXPECT_EQ(runTrain("--workers 1 --secret-file " + open_secret.string() + " --config " + cfg.string() + " --out " +
                          (base / "y").string(),
                      base / "y.log"),
             2);
-  EXPECT_NE(read(base / "y.log").find("readable by others"), std::string::npos) << read(base / "y.log");
+  EXPECT_NE(readFile(base / "y.log").find("readable by others"), std::string::npos) << readFile(base / "y.log");
 
   const fs::path quiet = base / "quiet";
-  ASSERT_EQ(runToEnd("--workers 0 --config " + cfg.string() + " --out " + quiet.string(), base / "quiet.log"), 0)
-      << read(base / "quiet.log");
+  ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + quiet.string(), base / "quiet.log"), 0)
+      << readFile(base / "quiet.log");
 
   const fs::path busy = base / "busy", log = base / "busy.log";
-  const pid_t learner = ::fork();
-  if (learner == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    ::execl(kTrain.c_str(), kTrain.c_str(), "--workers", "2", "--secret-file", secret.c_str(), "--handshake-timeout",
-            "1", "--config", cfg.c_str(), "--out", busy.c_str(), (char*)nullptr);
-    ::_exit(127);
-  }
+  const pid_t learner =
+      xpmarl::test::startProgram({kTrain, "--workers", "2", "--secret-file", secret.string(), "--handshake-timeout", "1",
+                                  "--config", cfg.string(), "--out", busy.string()},
+                                 log);
   int port = 0;
   const std::regex listening("rollout: listening on 127\\.0\\.0\\.1:([0-9]+)");
   for (int i = 0; i < 600 && port == 0; ++i) {
     std::smatch m;
-    const std::string text = read(log);
+    const std::string text = readFile(log);
     if (std::regex_search(text, m, listening)) port = std::stoi(m[1]);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_GT(port, 0) << read(log);
+  ASSERT_GT(port, 0) << readFile(log);
 
   {  // a worker without the secret: says hello first
     const int fd = connectTo(port);
@@ -203,14 +191,14 @@ TEST(RolloutStrangers, AreClosedWithAReasonAndTheRunGoesOnUnharmed) {
 
   int status = 0;
   ASSERT_EQ(::waitpid(learner, &status, 0), learner);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(log);
-  const std::string text = read(log);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(log);
+  const std::string text = readFile(log);
   for (const char* reason :
        {"the first frame is not the handshake response", "wrong handshake response", "a first frame of 8388608 bytes",
         "no hello within the handshake timeout of 1 s"})
     EXPECT_NE(text.find(reason), std::string::npos) << reason << "\n" << text;
   EXPECT_GE(std::count(text.begin(), text.end(), '\n'), 5);
-  EXPECT_TRUE(read(busy / "final_policy.pt") == read(quiet / "final_policy.pt"))
+  EXPECT_TRUE(readFile(busy / "final_policy.pt") == readFile(quiet / "final_policy.pt"))
       << "strangers changed the run's weights";
   if (!HasFailure()) fs::remove_all(base);
 }

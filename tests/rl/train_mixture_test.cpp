@@ -16,23 +16,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "train_program.h"
+
 namespace {
+
+using xpmarl::test::kTrain;
+using xpmarl::test::readFile;
+using xpmarl::test::runTrain;
 
 namespace fs = std::filesystem;
 
-const std::string kTrain = XPMARL_BINARY_DIR "/xpmarl-train";
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int run(const std::string& args, const fs::path& log) {
-  const int rc = std::system((kTrain + " " + args + " > '" + log.string() + "' 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 // Rows of train.csv as column name -> value, without the 4 timing columns.
 std::vector<std::vector<std::string>> rows(const fs::path& csv, std::vector<std::string>* header) {
@@ -71,23 +64,23 @@ TEST(TrainMixture, FragmentsOfSeveralScenariosWithSumoTrafficInOneIteration) {
     "pools": [{"type": "grid", "count": 1, "seed": 900001, "weight": 1, "agents": 4, "background": [2, 4]}],
     "ppo": {"iterations": 3, "epochs": 1, "minibatch": 256}})";
   const fs::path local = base / "local", workers = base / "workers", resumed = base / "resumed";
-  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + local.string(), base / "local.log"), 0)
-      << read(base / "local.log");
-  ASSERT_EQ(run("--workers 2 --config " + cfg.string() + " --out " + workers.string(), base / "workers.log"), 0)
-      << read(base / "workers.log");
-  ASSERT_EQ(run("--workers 0 --stop-after 1 --config " + cfg.string() + " --out " + resumed.string(),
+  ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + local.string(), base / "local.log"), 0)
+      << readFile(base / "local.log");
+  ASSERT_EQ(runTrain("--workers 2 --config " + cfg.string() + " --out " + workers.string(), base / "workers.log"), 0)
+      << readFile(base / "workers.log");
+  ASSERT_EQ(runTrain("--workers 0 --stop-after 1 --config " + cfg.string() + " --out " + resumed.string(),
                 base / "resumed1.log"),
             0)
-      << read(base / "resumed1.log");
-  ASSERT_EQ(run("--workers 0 --resume " + resumed.string(), base / "resumed2.log"), 0) << read(base / "resumed2.log");
+      << readFile(base / "resumed1.log");
+  ASSERT_EQ(runTrain("--workers 0 --resume " + resumed.string(), base / "resumed2.log"), 0) << readFile(base / "resumed2.log");
 
   // The pool was made once per run, in the run folder, and the folder's config lists it as a member.
-  const nlohmann::json resolved = nlohmann::json::parse(read(local / "config.json"));
+  const nlohmann::json resolved = nlohmann::json::parse(readFile(local / "config.json"));
   ASSERT_EQ(resolved.at("scenarios").size(), 3u);
   EXPECT_FALSE(resolved.contains("pools"));
   EXPECT_TRUE(fs::exists(local / "pools" / "grid_s900001" / "grid.json"));
   EXPECT_TRUE(fs::exists(local / "pools" / "pools.json"));
-  EXPECT_EQ(read(base / "resumed2.log").find("generating training network"), std::string::npos)
+  EXPECT_EQ(readFile(base / "resumed2.log").find("generating training network"), std::string::npos)
       << "a resumed run must reuse its pool";
 
   std::vector<std::string> header;
@@ -119,10 +112,10 @@ TEST(TrainMixture, FragmentsOfSeveralScenariosWithSumoTrafficInOneIteration) {
   std::vector<std::string> hw, hr;
   EXPECT_EQ(rows(workers / "train.csv", &hw), lr);
   EXPECT_EQ(rows(resumed / "train.csv", &hr), lr);
-  const std::string w = read(local / "final_policy.pt");
+  const std::string w = readFile(local / "final_policy.pt");
   ASSERT_FALSE(w.empty());
-  EXPECT_TRUE(read(workers / "final_policy.pt") == w) << "workers changed the weights";
-  EXPECT_TRUE(read(resumed / "final_policy.pt") == w) << "the resumed run's weights differ";
+  EXPECT_TRUE(readFile(workers / "final_policy.pt") == w) << "workers changed the weights";
+  EXPECT_TRUE(readFile(resumed / "final_policy.pt") == w) << "the resumed run's weights differ";
   if (!HasFailure()) fs::remove_all(base);
 }
 

@@ -12,42 +12,23 @@
 #include <string>
 #include <vector>
 
+#include "train_program.h"
+
 namespace {
+
+using xpmarl::test::kTrain;
+using xpmarl::test::learningColumns;
+using xpmarl::test::readFile;
+using xpmarl::test::runTrain;
 
 namespace fs = std::filesystem;
 
-const std::string kTrain = XPMARL_BINARY_DIR "/xpmarl-train";
 
 fs::path freshDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("xpmarl_train_test_" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = kTrain + " " + args + " > '" + log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-// train.csv without its 4 timing columns (rollout_seconds, update_seconds, seconds, frames_per_second).
-std::vector<std::string> learningColumns(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::vector<std::string> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::size_t cut = line.size();
-    for (int k = 0; k < 4 && cut != std::string::npos; ++k) cut = line.rfind(',', cut - 1);
-    rows.push_back(line.substr(0, cut));
-  }
-  return rows;
 }
 
 fs::path writeConfig(const fs::path& dir, const std::string& text) {
@@ -64,24 +45,24 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
     "fragment_steps": 128, "torch_threads": 1, "checkpoint_every": 100,
     "ppo": {"iterations": 4, "epochs": 2, "minibatch": 128}})");
   const fs::path a = base / "a", b = base / "b";
-  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << read(base / "a.log");
-  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
-      << read(base / "b1.log");
+  ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << readFile(base / "a.log");
+  ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
+      << readFile(base / "b1.log");
   EXPECT_FALSE(fs::exists(b / "final_policy.pt"));
   ASSERT_TRUE(fs::exists(b / "last_checkpoint.json"));
-  ASSERT_EQ(run("--workers 0 --resume " + b.string(), base / "b2.log"), 0) << read(base / "b2.log");
+  ASSERT_EQ(runTrain("--workers 0 --resume " + b.string(), base / "b2.log"), 0) << readFile(base / "b2.log");
 
-  const std::string wa = read(a / "final_policy.pt"), wb = read(b / "final_policy.pt");
+  const std::string wa = readFile(a / "final_policy.pt"), wb = readFile(b / "final_policy.pt");
   ASSERT_FALSE(wa.empty());
   EXPECT_TRUE(wa == wb) << "the resumed run's final weights differ";
-  EXPECT_EQ(read(a / "best_policy.pt"), read(b / "best_policy.pt"));
-  EXPECT_EQ(read(a / "best.json"), read(b / "best.json"));
+  EXPECT_EQ(readFile(a / "best_policy.pt"), readFile(b / "best_policy.pt"));
+  EXPECT_EQ(readFile(a / "best.json"), readFile(b / "best.json"));
   const auto ra = learningColumns(a / "train.csv"), rb = learningColumns(b / "train.csv");
   EXPECT_EQ(ra.size(), 5u);  // header + 4 iterations
   EXPECT_EQ(ra, rb);
   // Starting over in a run directory is refused (it would mix two runs).
-  EXPECT_NE(run("--config " + cfg.string() + " --out " + a.string(), base / "again.log"), 0);
-  EXPECT_NE(read(base / "again.log").find("--resume"), std::string::npos);
+  EXPECT_NE(runTrain("--config " + cfg.string() + " --out " + a.string(), base / "again.log"), 0);
+  EXPECT_NE(readFile(base / "again.log").find("--resume"), std::string::npos);
   if (!HasFailure()) fs::remove_all(base);
 }
 
@@ -95,15 +76,15 @@ TEST(TrainResume, ReferenceModeResumesExactlyAndWorkersMatchInProcessCollection)
     "fragment_steps": 128, "torch_threads": 1, "checkpoint_every": 1, "training_mode": "reference",
     "ppo": {"iterations": 4, "epochs": 2, "minibatch": 256}})");
   const fs::path a = base / "a", b = base / "b", w = base / "w";
-  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << read(base / "a.log");
-  ASSERT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
-      << read(base / "b1.log");
-  ASSERT_EQ(run("--workers 0 --resume " + b.string(), base / "b2.log"), 0) << read(base / "b2.log");
-  ASSERT_EQ(run("--workers 2 --config " + cfg.string() + " --out " + w.string(), base / "w.log"), 0) << read(base / "w.log");
-  const std::string wa = read(a / "final_policy.pt");
+  ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << readFile(base / "a.log");
+  ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + b.string() + " --stop-after 2", base / "b1.log"), 0)
+      << readFile(base / "b1.log");
+  ASSERT_EQ(runTrain("--workers 0 --resume " + b.string(), base / "b2.log"), 0) << readFile(base / "b2.log");
+  ASSERT_EQ(runTrain("--workers 2 --config " + cfg.string() + " --out " + w.string(), base / "w.log"), 0) << readFile(base / "w.log");
+  const std::string wa = readFile(a / "final_policy.pt");
   ASSERT_FALSE(wa.empty());
-  EXPECT_TRUE(wa == read(b / "final_policy.pt")) << "the resumed run's final weights differ";
-  EXPECT_TRUE(wa == read(w / "final_policy.pt")) << "the run with workers has other weights";
+  EXPECT_TRUE(wa == readFile(b / "final_policy.pt")) << "the resumed run's final weights differ";
+  EXPECT_TRUE(wa == readFile(w / "final_policy.pt")) << "the run with workers has other weights";
   EXPECT_EQ(learningColumns(a / "train.csv"), learningColumns(b / "train.csv"));
   EXPECT_EQ(learningColumns(a / "train.csv"), learningColumns(w / "train.csv"));
   if (!HasFailure()) fs::remove_all(base);
@@ -117,11 +98,11 @@ TEST(TrainThreads, TwoStagesSideBySideEqualTheSequentialUpdate) {
   const fs::path cfg = writeConfig(base, R"({"model": "m1", "seed": 5, "frames_per_iteration": 256,
     "fragment_steps": 128, "checkpoint_every": 100, "ppo": {"iterations": 2, "epochs": 3, "minibatch": 128}})");
   const fs::path one = base / "one", two = base / "two";
-  ASSERT_EQ(run("--workers 0 --threads 1 --config " + cfg.string() + " --out " + one.string(), base / "one.log"), 0)
-      << read(base / "one.log");
-  ASSERT_EQ(run("--workers 0 --threads 2 --config " + cfg.string() + " --out " + two.string(), base / "two.log"), 0)
-      << read(base / "two.log");
-  const std::string w1 = read(one / "final_policy.pt"), w2 = read(two / "final_policy.pt");
+  ASSERT_EQ(runTrain("--workers 0 --threads 1 --config " + cfg.string() + " --out " + one.string(), base / "one.log"), 0)
+      << readFile(base / "one.log");
+  ASSERT_EQ(runTrain("--workers 0 --threads 2 --config " + cfg.string() + " --out " + two.string(), base / "two.log"), 0)
+      << readFile(base / "two.log");
+  const std::string w1 = readFile(one / "final_policy.pt"), w2 = readFile(two / "final_policy.pt");
   ASSERT_FALSE(w1.empty());
   EXPECT_TRUE(w1 == w2) << "the side-by-side update changed the weights";
   EXPECT_EQ(learningColumns(one / "train.csv"), learningColumns(two / "train.csv"));
@@ -133,8 +114,8 @@ TEST(TrainConfig, ProblemsNameTheFileAndEveryKey) {
   const fs::path base = freshDir("badconfig");
   const fs::path cfg = writeConfig(base, R"({"model": "m9", "fragment_step": 3, "seed": -1,
     "ppo": {"epochs": "many"}, "frames_per_iteration": 1000})");
-  ASSERT_EQ(run("--config " + cfg.string() + " --out " + (base / "out").string(), base / "log"), 2);
-  const std::string log = read(base / "log");
+  ASSERT_EQ(runTrain("--config " + cfg.string() + " --out " + (base / "out").string(), base / "log"), 2);
+  const std::string log = readFile(base / "log");
   for (const char* needle : {"config_in.json", "'model'", "'fragment_step' is not a known key", "'seed'",
                              "ppo: 'epochs'", "'frames_per_iteration'"})
     EXPECT_NE(log.find(needle), std::string::npos) << "missing '" << needle << "' in:\n" << log;
@@ -158,9 +139,9 @@ TEST(TrainSwitches, ZeroSlotNextValuesMatterOnlyWhereTheDecisionAdvantageIsUsed)
                                          R"(, "frames_per_iteration": 256, "fragment_steps": 128, "torch_threads": 1,
       "checkpoint_every": 100, "ppo": {"iterations": 2, "epochs": 2, "minibatch": 128}})");
     const fs::path out = base / name;
-    EXPECT_EQ(run("--workers 0 --config " + cfg.string() + " --out " + out.string(), base / (name + ".log")), 0)
-        << read(base / (name + ".log"));
-    return read(out / "final_policy.pt");
+    EXPECT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + out.string(), base / (name + ".log")), 0)
+        << readFile(base / (name + ".log"));
+    return readFile(out / "final_policy.pt");
   };
   const std::string m3_zero = weights("m3", true), m3_filled = weights("m3", false);
   ASSERT_FALSE(m3_zero.empty());

@@ -27,11 +27,16 @@
 
 #include "rollout_protocol.h"
 
+#include "train_program.h"
+
 namespace {
+
+using xpmarl::test::kTrain;
+using xpmarl::test::readFile;
+using xpmarl::test::runTrain;
 
 namespace fs = std::filesystem;
 
-const std::string kTrain = XPMARL_BINARY_DIR "/xpmarl-train";
 const char* kConfig = R"({"model": "m1", "seed": 3, "frames_per_iteration": 512, "fragment_steps": 128,
   "torch_threads": 1, "checkpoint_every": 100, "ppo": {"iterations": 3, "epochs": 2, "minibatch": 256}})";
 
@@ -43,32 +48,10 @@ fs::path freshDir(const std::string& name) {
   return d;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int run(const std::string& args, const fs::path& log) {
-  const int rc = std::system((kTrain + " " + args + " > '" + log.string() + "' 2>&1").c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
 // Starts xpmarl-train with `args` (its output into `log`) and returns its pid.
-pid_t startTrain(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    std::vector<char*> argv{const_cast<char*>(kTrain.c_str())};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(kTrain.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
+pid_t startTrain(std::vector<std::string> args, const fs::path& log) {
+  args.insert(args.begin(), kTrain);
+  return xpmarl::test::startProgram(args, log);
 }
 
 int waitExit(pid_t pid) {
@@ -80,7 +63,7 @@ int waitExit(pid_t pid) {
 bool waitForText(const fs::path& log, const std::string& text, int seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
   while (std::chrono::steady_clock::now() < deadline) {
-    if (read(log).find(text) != std::string::npos) return true;
+    if (readFile(log).find(text) != std::string::npos) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return false;
@@ -88,7 +71,7 @@ bool waitForText(const fs::path& log, const std::string& text, int seconds) {
 
 // Fields of /proc/PID/stat after the command name (which may hold blanks): [0] state, [1] ppid, ...
 std::vector<std::string> procStat(pid_t pid) {
-  const std::string text = read(fs::path("/proc") / std::to_string(pid) / "stat");
+  const std::string text = readFile(fs::path("/proc") / std::to_string(pid) / "stat");
   std::vector<std::string> fields;
   const std::size_t close = text.rfind(')');
   if (close == std::string::npos) return fields;
@@ -127,8 +110,8 @@ struct SignalledRun {
 SignalledRun runLocallyAndSignalAWorker(const fs::path& d, int signal, const std::vector<std::string>& worker_args) {
   SignalledRun r;
   const std::string cfg = (d / "config_in.json").string();
-  if (run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log") != 0) {
-    r.log = read(d / "local.log");
+  if (runTrain("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log") != 0) {
+    r.log = readFile(d / "local.log");
     return r;
   }
   std::vector<std::string> args{"--workers", "2", "--config", cfg, "--out", (d / "workers").string()};
@@ -149,8 +132,8 @@ SignalledRun runLocallyAndSignalAWorker(const fs::path& d, int signal, const std
     }
   }
   r.rc = waitExit(learner);
-  r.log = read(log);
-  const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "workers" / "final_policy.pt");
+  r.log = readFile(log);
+  const std::string a = readFile(d / "local" / "final_policy.pt"), b = readFile(d / "workers" / "final_policy.pt");
   r.same_weights = !a.empty() && a == b;
   return r;
 }
@@ -250,7 +233,7 @@ TEST(TrainWorkers, BadFramesCloseOnlyThatConnection) {
   EXPECT_TRUE(sendAndExpectClose(port, hello + header(5, 5) + "short"));  // a truncated fragment
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  const std::string log = read(d / "learner.log");
+  const std::string log = readFile(d / "learner.log");
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
   for (const char* reason : {"bad magic", "frame too large", "a fragment before the hello",
                              "truncated message (fragment header)"})
@@ -328,8 +311,8 @@ TEST(TrainWorkers, ALearnerFuzzedOnLoopbackRejectsEveryBadFrameAndTrainsOnUnchan
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path d = freshDir("fuzz");
   const std::string cfg = (d / "config_in.json").string();
-  ASSERT_EQ(run("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log"), 0)
-      << read(d / "local.log");
+  ASSERT_EQ(runTrain("--workers 0 --config " + cfg + " --out " + (d / "local").string(), d / "local.log"), 0)
+      << readFile(d / "local.log");
   const int port = freePort();
   const std::string address = "127.0.0.1:" + std::to_string(port);
   const fs::path log = d / "learner.log";
@@ -341,7 +324,7 @@ TEST(TrainWorkers, ALearnerFuzzedOnLoopbackRejectsEveryBadFrameAndTrainsOnUnchan
     listening = fuzzOnce(port, "x");
     if (!listening) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  ASSERT_TRUE(listening) << read(log);
+  ASSERT_TRUE(listening) << readFile(log);
   std::mt19937 rng(20261216);
   constexpr int kFrames = 300;
   int closed = 0;
@@ -350,11 +333,11 @@ TEST(TrainWorkers, ALearnerFuzzedOnLoopbackRejectsEveryBadFrameAndTrainsOnUnchan
   const pid_t worker = startTrain({"worker", "--learner", address}, d / "worker.log");
   const int rc = waitExit(learner);
   waitExit(worker);
-  const std::string text = read(log);
+  const std::string text = readFile(log);
   ASSERT_EQ(rc, 0) << text;
   EXPECT_GE(count(text, "closing the connection of"), static_cast<std::size_t>(kFrames + 1)) << text;
   EXPECT_EQ(count(text, "): \n"), 0u) << "a connection closed without a reason:\n" << text;
-  const std::string a = read(d / "local" / "final_policy.pt"), b = read(d / "remote" / "final_policy.pt");
+  const std::string a = readFile(d / "local" / "final_policy.pt"), b = readFile(d / "remote" / "final_policy.pt");
   EXPECT_TRUE(!a.empty() && a == b) << "the fuzzed run ended with other weights than in-process collection";
   if (!HasFailure()) fs::remove_all(d);
 }
