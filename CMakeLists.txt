@@ -13,18 +13,16 @@ find_package(SUMO REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)  # Debian libcli11-dev: every program's command line (src/io/cli.h)
+find_package(CLI11 CONFIG REQUIRED)  # Debian libcli11-dev: every program's command line (cli/cli.h), not the library
 
 # The library: every layer of src/ but rl (geometry, map, sim, io, env, xp). Torch-free.
 file(GLOB XPMARL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER XPMARL_SOURCES EXCLUDE REGEX "/src/rl/")
 add_library(xpmarl STATIC ${XPMARL_SOURCES})
 target_include_directories(xpmarl PUBLIC ${CMAKE_SOURCE_DIR}/src)
-# The shipped trained policies and network: xpmarl-sumo's default policy is models/<controller>.pt of this
-# checkout, and its default network sumo_net/cpm.net.xml.
-target_compile_definitions(xpmarl PRIVATE XPMARL_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
-                           XPMARL_DEFAULT_NET="${CMAKE_SOURCE_DIR}/sumo_net/cpm.net.xml")
-target_link_libraries(xpmarl PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json CLI11::CLI11
+# The Python module (python/) links the libraries into a shared object.
+set_target_properties(xpmarl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(xpmarl PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       SUMO::libsumocpp SUMO::libtracicpp Threads::Threads)
 
 # The learning code (src/rl): the only place that includes LibTorch (12 s and 1.1 GB per translation unit).
@@ -33,6 +31,7 @@ file(GLOB XPMARL_RL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/rl/*.cpp)
 if(XPMARL_RL_SOURCES)
   add_library(xpmarl_rl STATIC ${XPMARL_RL_SOURCES})
   target_link_libraries(xpmarl_rl PUBLIC xpmarl ${TORCH_LIBRARIES})
+  set_target_properties(xpmarl_rl PROPERTIES POSITION_INDEPENDENT_CODE ON)
   # LibTorch's headers are not warning-clean under -Wextra; keep our own code strict, theirs as system headers.
   target_include_directories(xpmarl_rl SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
 endif()
@@ -43,6 +42,7 @@ file(WRITE ${CMAKE_BINARY_DIR}/xpmarl-generate
 file(CHMOD ${CMAKE_BINARY_DIR}/xpmarl-generate PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
      GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
+add_subdirectory(cli)
 add_subdirectory(controllers)
 add_subdirectory(training)
 add_subdirectory(evaluation)

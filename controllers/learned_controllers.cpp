@@ -56,7 +56,12 @@ std::string LearnedController::name() const {
 }
 
 std::vector<CavCommand> LearnedController::act(const XpEnv& env) {
-  last_ = pipeline_->decide(env.last().observations, env.last().neighbours);
+  return act(env.last().observations, env.last().neighbours);
+}
+
+std::vector<CavCommand> LearnedController::act(const ObservationMatrix& observations,
+                                               const std::vector<std::array<int, 2>>& neighbours) {
+  last_ = pipeline_->decide(observations, neighbours);
   std::vector<CavCommand> commands(last_.actions.rows());
   for (long i = 0; i < last_.actions.rows(); ++i) commands[i] = {last_.actions(i, 0), last_.actions(i, 1)};
   return commands;

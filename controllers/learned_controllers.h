@@ -3,6 +3,7 @@
 // policies: the decision pipeline of src/xp (the same code training collects its rollouts with) on LibTorch
 // actors. Actions are the policies' deterministic mode (evaluation) unless sample_actions. SUMO-driven
 // background vehicles are observed neighbours with zero action slots.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -39,6 +40,9 @@ class LearnedController final : public Controller {
   std::string name() const override;
   bool isLearned() const override { return def_.policy != "random"; }
   std::vector<CavCommand> act(const XpEnv& env) override;
+  // The same decision on observations and neighbours given directly (the env's last() ones, e.g. handed
+  // through the Python module): observations agents x 32 (SPEC §4.4), neighbours as in EnvStep.
+  std::vector<CavCommand> act(const ObservationMatrix& observations, const std::vector<std::array<int, 2>>& neighbours);
   const ObservationMatrix& lastDecisionObservations() const override { return last_.observations; }
   const std::vector<int>& lastRank() const override { return last_.rank; }
   int lastPolicyPasses() const { return last_.policy_passes; }

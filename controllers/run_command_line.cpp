@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli.h"
 #include "core/error.h"
-#include "io/cli.h"
 
 namespace xpmarl {
 namespace {

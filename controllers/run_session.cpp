@@ -83,12 +83,17 @@ Scenario resolveScenario(RunConfig& config) {
   return s;
 }
 
-RunResult runSession(const RunConfig& config_in, Controller& controller, std::ostream* progress) {
-  RunConfig config = config_in;
+EnvDef envDefFor(RunConfig& config) {
   EnvDef def;
   def.scenario = resolveScenario(config);
   def.cosim = coSimulationDef(config);
   def.stale_respawn_observation = config.stale_respawn_observation;
+  return def;
+}
+
+RunResult runSession(const RunConfig& config_in, Controller& controller, std::ostream* progress) {
+  RunConfig config = config_in;
+  const EnvDef def = envDefFor(config);
   XpEnv env(def);
   RunResult result;
   for (ContactKind k : {ContactKind::CavRanIntoVehicle, ContactKind::VehicleRanIntoCav, ContactKind::Crossing,

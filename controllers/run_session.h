@@ -13,7 +13,8 @@
 #include "controller.h"
 #include "env/run_metrics.h"
 #include "env/scenario.h"
-#include "io/run_config.h"
+#include "env/xp_env.h"
+#include "run_config.h"
 
 namespace xpmarl {
 
@@ -44,6 +45,10 @@ std::string backgroundShortfall(const RunResult& result);
 // progress: where the progress line goes (nullptr: none).
 RunResult runSession(const RunConfig& config, Controller& controller, std::ostream* progress);
 nlohmann::json toJson(const RunResult& result);
+// The environment of a run (resolveScenario, then the co-simulation settings: SUMO connection, outputs,
+// background traffic, dynamics): what runSession drives and what the Python module steps. Fills config as
+// resolveScenario does.
+EnvDef envDefFor(RunConfig& config);
 // Fills a scenario run's agents/steps/files and the vehicle type into config (throws ConfigError for a bad
 // scenario). An explicitly given value (non-zero agents/steps, non-empty files or cav_type) wins.
 Scenario resolveScenario(RunConfig& config);

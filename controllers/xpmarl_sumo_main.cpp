@@ -4,27 +4,14 @@
 #include <iostream>
 #include <memory>
 
+#include "cli.h"
+#include "controller_factory.h"
 #include "io/atomic_file.h"
-#include "io/cli.h"
-#include "learned_controllers.h"
-#include "rule_based_controller.h"
+#include "rl/torch_policy.h"
 #include "run_command_line.h"
 #include "run_session.h"
 
 namespace {
-
-std::unique_ptr<xpmarl::Controller> makeController(const xpmarl::RunConfig& config) {
-  if (config.controller == "rule") return std::make_unique<xpmarl::RuleBasedController>();
-  xpmarl::LearnedControllerDef def;
-  def.variant = xpmarl::parseModelVariant(config.controller);
-  def.policy = config.policy;
-  def.seed = config.seed;
-  def.level_batched = !config.sequential;
-  def.sample_actions = config.sample_actions;
-  def.noise_reference_layout = config.noise_reference_layout;
-  def.zero_slots = config.zero_slots;
-  return std::make_unique<xpmarl::LearnedController>(def);
-}
 
 void printSummary(const xpmarl::RunResult& r) {
   const xpmarl::RunConfig& c = r.config;
@@ -62,7 +49,7 @@ int main(int argc, char** argv) {
     }
     const xpmarl::RunConfig& config = command_line.config;
     xpmarl::useTorchThreads(1);  // one CAV step is a few tiny passes: threads would only add overhead
-    auto controller = makeController(config);
+    auto controller = xpmarl::makeController(xpmarl::controllerSpec(config));
     xpmarl::RunResult result = xpmarl::runSession(config, *controller, &std::cerr);
     printSummary(result);
     if (const std::string w = xpmarl::backgroundShortfall(result); !w.empty())

@@ -16,11 +16,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli.h"
 #include "io/atomic_file.h"
-#include "io/cli.h"
-#include "io/run_config.h"
 #include "learned_controllers.h"
 #include "rule_based_controller.h"
+#include "run_config.h"
 #include "run_session.h"
 
 namespace {

@@ -17,9 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli.h"
 #include "env/xp_env.h"
 #include "io/atomic_file.h"
-#include "io/cli.h"
 
 namespace {
 

@@ -20,8 +20,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "cli.h"
 #include "io/atomic_file.h"
-#include "io/cli.h"
 #include "rl/torch_policy.h"
 #include "xp/action_propagator.h"
 #include "xp/opponent_modeling.h"

@@ -14,12 +14,12 @@
 #include <thread>
 #include <vector>
 
+#include "cli.h"
 #include "core/error.h"
 #include "eval_figures.h"
 #include "eval_jobs.h"
 #include "eval_protocol.h"
 #include "io/atomic_file.h"
-#include "io/cli.h"
 #include "io/paths.h"
 #include "rl/torch_policy.h"
 #include "run_session.h"

@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <map>
 
+#include "controller_factory.h"
 #include "core/error.h"
 #include "env/observation.h"
 #include "io/paths.h"
 #include "learned_controllers.h"
-#include "rule_based_controller.h"
 #include "run_session.h"
 #include "xp/model_variant.h"
 
@@ -22,11 +22,6 @@ const std::vector<std::string>& statKeys() {
                                              "centerline_deviation",       "collision_rate_agent_vehicle",
                                              "centerline_deviation_reference"};
   return keys;
-}
-
-// The learned models whose decision actor reads action slots (36 values): the ones --zero-slots ablates.
-bool hasActionSlots(const std::string& controller) {
-  return controller != "rule" && decisionObservationSize(parseModelVariant(controller)) > kObservationSize;
 }
 
 // SPEC §6.2: drop the single max and min, then the median of the rest.
@@ -123,7 +118,7 @@ RunConfig runConfigFor(const EvalProtocol& p, const EvalModel& m, std::uint64_t 
   c.policy = m.policy;
   c.sample_actions = p.sample_actions && m.controller != "rule";
   c.stale_respawn_observation = p.stale_respawn_observation;
-  c.zero_slots = p.zero_slots && hasActionSlots(m.controller);
+  c.zero_slots = p.zero_slots && controllerHasActionSlots(m.controller);
   c.progress = false;
   return c;
 }
@@ -156,19 +151,7 @@ EvalRunner::~EvalRunner() = default;
 nlohmann::json EvalRunner::run(int model, std::uint64_t seed) const {
   const EvalModel& m = protocol_.models.at(static_cast<std::size_t>(model));
   const RunConfig c = runConfigFor(protocol_, m, seed);
-  std::unique_ptr<Controller> controller;
-  if (m.controller == "rule") {
-    controller = std::make_unique<RuleBasedController>();
-  } else {
-    LearnedControllerDef def;
-    def.variant = parseModelVariant(m.controller);
-    def.policy = m.policy;
-    def.seed = seed;
-    def.sample_actions = protocol_.sample_actions;
-    def.zero_slots = protocol_.zero_slots && hasActionSlots(m.controller);
-    const auto& weights = policies_[static_cast<std::size_t>(model)];
-    controller = weights ? std::make_unique<LearnedController>(def, weights) : std::make_unique<LearnedController>(def);
-  }
+  const auto controller = makeController(controllerSpec(c), policies_[static_cast<std::size_t>(model)]);
   return toJson(runSession(c, *controller, nullptr));
 }
 
@@ -195,7 +178,7 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
       for (std::size_t k = 0; k < statKeys().size(); ++k) values[k].push_back(r.at(statKeys()[k]).get<double>());
     }
     nlohmann::json entry{{"model", p.models[mi].label},
-                         {"slots_zeroed", p.zero_slots && hasActionSlots(p.models[mi].controller)},
+                         {"slots_zeroed", p.zero_slots && controllerHasActionSlots(p.models[mi].controller)},
                          {"controller", runs.front().at("controller")},
                          {"learned_policy", runs.front().at("learned_policy")},
                          {"runs", per_run}};

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/run_config.h"
+#include "run_config.h"
 
 namespace xpmarl {
 

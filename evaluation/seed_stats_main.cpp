@@ -17,9 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/cli.h"
 #include "seed_statistics.h"
 
 namespace {

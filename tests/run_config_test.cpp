@@ -1,5 +1,5 @@
 // xpmarl-sumo's command line (controllers/run_command_line.h) and the RunConfig checks behind it.
-#include "io/run_config.h"
+#include "run_config.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -9,7 +9,7 @@ target_compile_definitions(xpmarl_training PRIVATE XPMARL_SCENARIO_DIR="${CMAKE_
   XPMARL_GENERATE="${CMAKE_BINARY_DIR}/xpmarl-generate")
 
 add_executable(xpmarl-train train_main.cpp)
-target_link_libraries(xpmarl-train PRIVATE xpmarl_training)
+target_link_libraries(xpmarl-train PRIVATE xpmarl_training xpmarl_cli)
 set_target_properties(xpmarl-train PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The resume test (tests/rl/train_resume_test.cpp) runs this binary: build it before the rl tests.

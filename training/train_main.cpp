@@ -10,8 +10,8 @@
 #include <string>
 #include <thread>
 
+#include "cli.h"
 #include "core/error.h"
-#include "io/cli.h"
 #include "rollout_server.h"
 #include "train_config.h"
 #include "train_run.h"

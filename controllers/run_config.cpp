@@ -1,4 +1,4 @@
-#include "io/run_config.h"
+#include "run_config.h"
 
 #include <nlohmann/json.hpp>
 
@@ -10,18 +10,16 @@ namespace xpmarl {
 std::string defaultModelsDir() { return XPMARL_MODELS_DIR; }
 std::string defaultNet() { return XPMARL_DEFAULT_NET; }
 
-const std::vector<std::string>& knownControllers() {
-  static const std::vector<std::string> names{"rule", "m1", "m2", "m3", "m4", "m5"};
-  return names;
-}
-
-std::string controllerNameProblem(const std::string& name) {
-  std::string known;
-  for (const auto& k : knownControllers()) {
-    if (k == name) return "";
-    known += (known.empty() ? "" : ", ") + k;
-  }
-  return "unknown controller '" + name + "' (known: " + known + ")";
+ControllerSpec controllerSpec(const RunConfig& c) {
+  ControllerSpec spec;
+  spec.name = c.controller;
+  spec.policy = c.policy;
+  spec.seed = c.seed;
+  spec.level_batched = !c.sequential;
+  spec.sample_actions = c.sample_actions;
+  spec.noise_reference_layout = c.noise_reference_layout;
+  spec.zero_slots = c.zero_slots;
+  return spec;
 }
 
 void validateRunConfig(RunConfig& c) {

@@ -1,4 +1,4 @@
-#include "io/cli.h"
+#include "cli.h"
 
 #include <sys/stat.h>
 

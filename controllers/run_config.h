@@ -8,6 +8,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "controller_factory.h"
+
 namespace xpmarl {
 
 // Where the trained policies of the project live (its models/ directory, fixed at build time).
@@ -48,10 +50,9 @@ struct RunConfig {
   bool progress = true;
 };
 
-// The names --controller accepts: rule, m1 .. m5.
-const std::vector<std::string>& knownControllers();
-// "" for a known controller name, else "unknown controller 'NAME' (known: rule, m1, ..., m5)".
-std::string controllerNameProblem(const std::string& name);
+// The controller of the run, for makeController (controller_factory.h; --controller names are its
+// knownControllers()).
+ControllerSpec controllerSpec(const RunConfig& config);
 
 // Fills what follows from other settings (the default net of a generic run, the route and vType files
 // beside the net, the shipped policy of a model) and checks the files and combinations. Throws ConfigError
