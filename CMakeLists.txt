@@ -46,6 +46,7 @@ add_subdirectory(cli)
 add_subdirectory(controllers)
 add_subdirectory(training)
 add_subdirectory(evaluation)
+add_subdirectory(python)
 
 enable_testing()
 add_subdirectory(tests)

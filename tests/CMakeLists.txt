@@ -41,7 +41,7 @@ xpmarl_split_tests(${CMAKE_CURRENT_SOURCE_DIR} "${XPMARL_UNIT_TESTS}" unit_sourc
 xpmarl_test_binary(xpmarl_unit_tests unit 60 ${unit_sources})
 target_link_libraries(xpmarl_unit_tests PRIVATE xpmarl xpmarl_evaluation GTest::gtest GTest::gtest_main)
 xpmarl_test_binary(xpmarl_tests integration 600 ${integration_sources})
-target_link_libraries(xpmarl_tests PRIVATE xpmarl_controllers xpmarl_evaluation GTest::gtest GTest::gtest_main)
+target_link_libraries(xpmarl_tests PRIVATE xpmarl_sumo_cli xpmarl_evaluation GTest::gtest GTest::gtest_main)
 # The program tests (xpmarl_sumo_*, xpmarl_eval_*, program_cli_*) run the built binaries.
 add_dependencies(xpmarl_tests xpmarl-sumo xpmarl-eval xpmarl-train xpmarl-bench-env xpmarl-bench-cosim xpmarl-bench-xp xpmarl-seed-stats)
 
@@ -55,4 +55,22 @@ if(TARGET xpmarl_rl)
   xpmarl_test_binary(xpmarl_rl_tests integration 600 ${rl_integration_sources})
   target_link_libraries(xpmarl_rl_tests PRIVATE xpmarl_rl xpmarl_training GTest::gtest GTest::gtest_main)
   add_dependencies(xpmarl_rl_tests xpmarl-sumo xpmarl-train)
+endif()
+
+# The Python module's tests (pytest, Debian python3-pytest), one CTest test per file, in the integration lane.
+# pytest exits 5 when it collects no test: CTest counts that (as any non-zero exit) as a failure.
+if(TARGET xpmarl_sumo)
+  add_executable(xpmarl-test-env-trace python/env_trace_main.cpp)
+  target_link_libraries(xpmarl-test-env-trace PRIVATE xpmarl_controllers)
+  set_target_properties(xpmarl-test-env-trace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_dependencies(xpmarl_tests xpmarl-test-env-trace xpmarl_sumo)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(name ${test_file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" name ${name})
+    add_test(NAME PythonModule.${name}
+             COMMAND /usr/bin/python3 -m pytest -p no:cacheprovider -v -rs ${test_file})
+    set_tests_properties(PythonModule.${name} PROPERTIES LABELS integration TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;XPMARL_SOURCE_DIR=${CMAKE_SOURCE_DIR};XPMARL_BINARY_DIR=${CMAKE_BINARY_DIR};SUMO_HOME=/usr/share/sumo")
+  endforeach()
 endif()
