@@ -1,6 +1,9 @@
 # The controllers from Python (the one controller factory) and XP-MARL's two stages.
 import json
+import os
+import re
 import subprocess
+import sys
 
 import numpy as np
 
@@ -95,3 +98,16 @@ def test_two_stages_rank_and_propagated_slots(xs, make_env):
     assert actions.shape == (n, 2) and seen.shape == (n, 36)
     np.testing.assert_array_equal(actions, np.stack([result["actions"][a] for a in agents]))
     env.close()
+
+
+def test_readme_example_prints_the_collision_rate_of_xpmarl_sumo(source_dir, binary_dir):
+    readme = (source_dir / "README.md").read_text()
+    example = next(block.split("```")[0] for block in readme.split("```python\n")[1:] if "load_controller" in block)
+    assert len(example.strip().splitlines()) <= 10
+    env = dict(os.environ, PYTHONPATH=str(binary_dir / "python"))
+    printed = subprocess.run([sys.executable, "-c", example], cwd=source_dir, env=env, check=True,
+                             capture_output=True, text=True).stdout
+    summary = subprocess.run([str(binary_dir / "xpmarl-sumo"), "--scenario", "cpm_full", "--quiet"], check=True,
+                             capture_output=True, text=True).stdout
+    total = re.search(r"total ([0-9.]+) %", summary).group(1)
+    assert printed.strip() == f"collision rate {total} %"
