@@ -8,7 +8,8 @@ target_include_directories(xpmarl_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(xpmarl_controllers PUBLIC xpmarl xpmarl_rl)
 # The shipped trained policies, network and scenarios of this checkout: a run's defaults (run_config.h).
 target_compile_definitions(xpmarl_controllers PRIVATE XPMARL_SCENARIO_DIR="${CMAKE_SOURCE_DIR}/sumo_net/scenarios"
-  XPMARL_MODELS_DIR="${CMAKE_SOURCE_DIR}/models" XPMARL_DEFAULT_NET="${CMAKE_SOURCE_DIR}/sumo_net/cpm.net.xml")
+  XPMARL_MODELS_DIR="${CMAKE_SOURCE_DIR}/models" XPMARL_DEFAULT_NET="${CMAKE_SOURCE_DIR}/sumo_net/cpm.net.xml"
+  XPMARL_GUI_SETTINGS="${CMAKE_SOURCE_DIR}/sumo_net/xpmarl_view.settings.xml")
 # The Python module links these objects into a shared library.
 set_target_properties(xpmarl_controllers PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

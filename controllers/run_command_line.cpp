@@ -121,6 +121,13 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
   app.add_option("--sumo-log", c.sumo_log, "SUMO's warnings and errors (default: warnings off)")
       ->type_name("FILE");
   app.add_flag("--gui", c.gui, "run in sumo-gui over TraCI (needs a display)");
+  app.add_flag("--realtime", c.realtime, "with --gui: each step lasts at least 50 ms of wall time");
+  app.add_option("--screenshot-dir", c.screenshot_dir,
+                 "with --gui: PNG frames of the view, DIR/frame_<step>.png (made if missing)")
+      ->type_name("DIR");
+  app.add_option("--screenshot-every", c.screenshot_every, "with --screenshot-dir: a frame every N steps")
+      ->type_name("N")
+      ->transform(integerAtLeast(1));
   app.add_option("--sumo-port", c.sumo_port,
                  "connect to a running SUMO server on this port (with --gui: the port for sumo-gui); "
                  "0: embedded SUMO")

@@ -1,5 +1,7 @@
 #include "run_config.h"
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -62,6 +64,10 @@ void validateRunConfig(RunConfig& c) {
   if (!c.fcd_output.empty()) checkOutputFile("--fcd-output", c.fcd_output, problems);
   if (!c.metrics_output.empty()) checkOutputFile("--metrics-output", c.metrics_output, problems);
   if (!c.sumo_log.empty()) checkOutputFile("--sumo-log", c.sumo_log, problems);
+  if (!c.gui && c.realtime) problems.push_back("--realtime: only with --gui");
+  if (!c.gui && !c.screenshot_dir.empty()) problems.push_back("--screenshot-dir: only with --gui");
+  if (!c.screenshot_dir.empty() && !std::filesystem::is_directory(c.screenshot_dir))
+    checkOutputFile("--screenshot-dir", c.screenshot_dir, problems);  // a directory it can make
   if (remote) {
     // A running server was started with its own options; ours cannot reach it.
     if (!c.fcd_output.empty()) problems.push_back("--fcd-output: not available with --sumo-port (start the server with --fcd-output)");
@@ -93,6 +99,9 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"metrics_output", c.metrics_output},
                         {"sumo_log", c.sumo_log},
                         {"gui", c.gui},
+                        {"realtime", c.realtime},
+                        {"screenshot_dir", c.screenshot_dir},
+                        {"screenshot_every", c.screenshot_every},
                         {"sumo_port", c.sumo_port},
                         {"sumo_host", c.sumo_host},
                         {"vmas_drag", c.vmas_drag},

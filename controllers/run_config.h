@@ -42,6 +42,9 @@ struct RunConfig {
   std::string metrics_output;
   std::string sumo_log;
   bool gui = false;
+  bool realtime = false;                 // --gui: steps paced at 50 ms of wall time
+  std::string screenshot_dir;            // --gui: PNG frames of the live view (live_view.h)
+  int screenshot_every = 1;
   int sumo_port = 0;                    // > 0 without --gui: connect to a running SUMO server
   std::string sumo_host = "127.0.0.1";
   bool vmas_drag = true;

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
 #include "core/error.h"
 #include "core/seed.h"
 #include "event_log.h"
+#include "live_view.h"
 #include "io/paths.h"
 #include "io/progress.h"
 
@@ -25,6 +27,7 @@ CoSimulationDef coSimulationDef(const RunConfig& c) {
   s.fcd_output = c.fcd_output;
   s.log_file = c.sumo_log;
   s.time_to_teleport = c.time_to_teleport;
+  if (c.gui) s.extra_args = {"--gui-settings-file", XPMARL_GUI_SETTINGS};  // live_view.h: a plain map
   def.dynamics.vmas_drag = c.vmas_drag;
   def.background_vehicles = c.background;
   def.seed = c.seed * 2 + 1;  // background traffic: its own stream, apart from spawning
@@ -121,10 +124,23 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
     obs_out.open(config.obs_output, std::ios::trunc);
     if (!obs_out) throw Error("--obs-output '" + config.obs_output + "': cannot write");
   }
+  std::unique_ptr<LiveView> view;
+  if (config.gui) {
+    LiveViewDef view_def;
+    view_def.realtime = config.realtime;
+    view_def.screenshot_dir = config.screenshot_dir;
+    view_def.screenshot_every = config.screenshot_every;
+    if (!config.screenshot_dir.empty()) std::filesystem::create_directories(config.screenshot_dir);
+    view = std::make_unique<LiveView>(view_def, env.sim().sumo());
+    view->start(env);
+  }
   for (int t = 0; t < config.steps; ++t) {
     const std::vector<CavCommand> actions = controller.act(env);
     if (obs_out.is_open()) writeObservations(obs_out, t, controller, actions);
+    std::vector<std::array<int, 2>> decision_neighbours;
+    if (view) decision_neighbours = env.last().neighbours;
     const EnvStep& st = env.step(actions);
+    if (view) view->update(env, t + 1, controller.lastRank(), decision_neighbours);
     if (events) events->step(env, t, static_cast<int>(episode), actions);
     metrics.record(st.collisions, st.speeds, st.centerline_distances);
     result.sumo_collisions += static_cast<std::int64_t>(st.sumo_collisions.size());

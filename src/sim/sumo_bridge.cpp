@@ -109,7 +109,7 @@ std::unique_ptr<SumoBridge> SumoBridge::open(const SumoConnectionDef& def) {
         throw SumoError("--gui needs a display: DISPLAY is not set (run without --gui, or under X/Xvfb)");
       // Run at once and close the window at the end instead of waiting for the user's start button.
       std::vector<std::string> args = commandLine(def, "sumo-gui");
-      args.insert(args.end(), {"--start", "true", "--quit-on-end", "true"});
+      args.insert(args.end(), {"--start", "true", "--quit-on-end", "true", "--window-size", "1280,960"});
       return startLibtraci(args, def.port);
     }
     case SumoConnectionDef::Mode::Embedded:

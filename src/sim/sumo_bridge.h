@@ -49,6 +49,10 @@ struct VehicleData {
   std::string lane_id;
 };
 
+struct SumoColor {
+  unsigned char r = 0, g = 0, b = 0, a = 255;
+};
+
 struct SumoCollision {
   std::string collider;
   std::string victim;
@@ -89,6 +93,16 @@ class SumoBridge {
                             const Vec2& front_world, double yaw, double speed) = 0;
   virtual std::vector<SumoCollision> collisions() = 0;      // of the last step
   virtual std::vector<std::string> arrivedIds() = 0;        // in the last step
+
+  // Drawing in sumo-gui (Mode::Gui; an embedded SUMO has no view, and these throw SumoError there).
+  virtual void fitViewToNetwork() = 0;  // the whole network in the view, with a small margin
+  virtual void setVehicleColor(const std::string& id, const SumoColor& color) = 0;
+  // Draws (or moves and recolours) an open polyline; width in metres, layer above 0 draws over the roads.
+  virtual void setPolyline(const std::string& id, const std::vector<Vec2>& points_world, const SumoColor& color,
+                           double width, int layer) = 0;
+  virtual void removePolyline(const std::string& id, int layer) = 0;
+  // sumo-gui writes the PNG once it has drawn the next simulation step.
+  virtual void screenshot(const std::string& png_file) = 0;
 
   virtual void close() = 0;
 };

@@ -113,8 +113,48 @@ class XPMARL_BRIDGE_CLASS final : public SumoBridge {
     return guard("Simulation.getArrivedIDList", "", [&] { return sumo_api::Simulation::getArrivedIDList(); });
   }
 
+  void fitViewToNetwork() override {
+    guard("GUI.setBoundary", kView, [&] {
+      const auto bounds = sumo_api::Simulation::getNetBoundary().value;
+      if (bounds.size() < 2) return;
+      const double margin = 0.02 * std::max(bounds[1].x - bounds[0].x, bounds[1].y - bounds[0].y);
+      sumo_api::GUI::setBoundary(kView, bounds[0].x - margin, bounds[0].y - margin, bounds[1].x + margin,
+                                 bounds[1].y + margin);
+    });
+  }
+  void setVehicleColor(const std::string& id, const SumoColor& c) override {
+    guard("Vehicle.setColor", id, [&] { sumo_api::Vehicle::setColor(id, libsumo::TraCIColor(c.r, c.g, c.b, c.a)); });
+  }
+  void setPolyline(const std::string& id, const std::vector<Vec2>& points_world, const SumoColor& c, double width,
+                   int layer) override {
+    guard("Polygon", id, [&] {
+      libsumo::TraCIPositionVector shape;
+      for (const Vec2& p : points_world) {
+        libsumo::TraCIPosition q;
+        q.x = p.x();
+        q.y = p.y();
+        shape.value.push_back(q);
+      }
+      const libsumo::TraCIColor color(c.r, c.g, c.b, c.a);
+      if (polylines_.insert(id).second) {
+        sumo_api::Polygon::add(id, shape, color, false, "xpmarl", layer, width);
+      } else {
+        sumo_api::Polygon::setShape(id, shape);
+        sumo_api::Polygon::setColor(id, color);
+      }
+    });
+  }
+  void removePolyline(const std::string& id, int layer) override {
+    if (polylines_.erase(id) == 0) return;
+    guard("Polygon.remove", id, [&] { sumo_api::Polygon::remove(id, layer); });
+  }
+  void screenshot(const std::string& png_file) override {
+    guard("GUI.screenshot", png_file, [&] { sumo_api::GUI::screenshot(kView, png_file); });
+  }
+
   void close() override {
     if (!open_) return;
+    polylines_.clear();
     open_ = false;
     try {
       sumo_api::Simulation::close();
@@ -140,7 +180,9 @@ class XPMARL_BRIDGE_CLASS final : public SumoBridge {
   }
   void onClosed();
 
+  static constexpr const char* kView = "View #0";  // sumo-gui's first (default) view
   bool open_ = false;
+  std::set<std::string> polylines_;  // drawn by setPolyline and not removed
 };
 
 }  // namespace
