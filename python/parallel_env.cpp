@@ -81,6 +81,7 @@ ParallelEnv::ParallelEnv(ParallelEnvDef def) : def_(std::move(def)) {
   const float inf = std::numeric_limits<float>::infinity();
   for (int i = 0; i < n; ++i) {
     names_.push_back("agent_" + std::to_string(i));
+    keys_.emplace_back(names_.back());
     observation_spaces_.emplace_back(std::vector<float>(width_, -inf), std::vector<float>(width_, inf));
     action_spaces_.emplace_back(
         std::vector<float>{static_cast<float>(-vehicle.max_speed), static_cast<float>(-vehicle.max_steering)},
@@ -94,8 +95,17 @@ XpEnv& ParallelEnv::env() {
 }
 
 int ParallelEnv::agentIndex(const std::string& agent) const {
-  for (std::size_t i = 0; i < names_.size(); ++i)
-    if (names_[i] == agent) return static_cast<int>(i);
+  // "agent_<i>", i in decimal without leading zeros.
+  constexpr std::size_t prefix = 6;
+  if (agent.size() > prefix && agent.compare(0, prefix, "agent_") == 0) {
+    int i = 0;
+    bool digits = agent.size() - prefix <= 6 && (agent[prefix] != '0' || agent.size() == prefix + 1);
+    for (std::size_t k = prefix; digits && k < agent.size(); ++k) {
+      digits = agent[k] >= '0' && agent[k] <= '9';
+      i = 10 * i + (agent[k] - '0');
+    }
+    if (digits && i < static_cast<int>(names_.size())) return i;
+  }
   throw py::key_error("unknown agent '" + agent + "' (agents: agent_0 .. agent_" +
                       std::to_string(names_.size() - 1) + ")");
 }
@@ -121,7 +131,7 @@ py::dict ParallelEnv::observationDict(const EnvStep& st) const {
     for (int k = 0; k < kObservationSize; ++k) data[i * width_ + k] = static_cast<float>(st.observations(i, k));
   py::dict out;
   for (py::ssize_t i = 0; i < n; ++i)
-    out[py::str(names_[i])] = py::array_t<float>({static_cast<py::ssize_t>(width_)},
+    out[keys_[i]] = py::array_t<float>({static_cast<py::ssize_t>(width_)},
                                                  {static_cast<py::ssize_t>(sizeof(float))}, data + i * width_, all);
   return out;
 }
@@ -132,12 +142,12 @@ py::dict ParallelEnv::infoDict(const EnvStep& st) const {
   const bool have_collisions = st.collisions.agent_agent.size() == names_.size();
   for (int i = 0; i < n; ++i) {
     py::dict info;
-    info["neighbours"] = py::make_tuple(st.neighbours[i][0], st.neighbours[i][1]);
-    info["respawned"] = st.respawned.empty() ? false : static_cast<bool>(st.respawned[i]);
-    info["agent_agent"] = have_collisions && st.collisions.agent_agent[i];
-    info["agent_lane"] = have_collisions && st.collisions.agent_lane[i];
-    info["agent_vehicle"] = have_collisions && st.collisions.agent_vehicle[i];
-    out[py::str(names_[i])] = std::move(info);
+    info[key_neighbours_] = py::make_tuple(st.neighbours[i][0], st.neighbours[i][1]);
+    info[key_respawned_] = py::bool_(!st.respawned.empty() && st.respawned[i]);
+    info[key_agent_agent_] = py::bool_(have_collisions && st.collisions.agent_agent[i]);
+    info[key_agent_lane_] = py::bool_(have_collisions && st.collisions.agent_lane[i]);
+    info[key_agent_vehicle_] = py::bool_(have_collisions && st.collisions.agent_vehicle[i]);
+    out[keys_[i]] = std::move(info);
   }
   return out;
 }
@@ -180,11 +190,11 @@ py::tuple ParallelEnv::step(const py::dict& actions) {
   const bool truncated = st.truncated || steps_in_episode_ >= def_.run.steps;
   const bool terminated = st.done && !truncated;
   py::dict rewards, terminations, truncations;
+  const py::bool_ terminated_flag(terminated), truncated_flag(truncated);
   for (int i = 0; i < n; ++i) {
-    py::str name(names_[i]);
-    rewards[name] = st.rewards[i];
-    terminations[name] = terminated;
-    truncations[name] = truncated;
+    rewards[keys_[i]] = py::float_(st.rewards[i]);
+    terminations[keys_[i]] = terminated_flag;
+    truncations[keys_[i]] = truncated_flag;
   }
   if (terminated || truncated) running_ = false;
   return py::make_tuple(observationDict(st), rewards, terminations, truncations, infoDict(st));

@@ -82,6 +82,10 @@ class ParallelEnv {
   int steps_in_episode_ = 0;
   RunMetrics metrics_;
   std::vector<BoxSpace> observation_spaces_, action_spaces_;
+  // Python strings made once: the dict keys of every step.
+  std::vector<pybind11::str> keys_;
+  pybind11::str key_neighbours_{"neighbours"}, key_respawned_{"respawned"}, key_agent_agent_{"agent_agent"},
+      key_agent_lane_{"agent_lane"}, key_agent_vehicle_{"agent_vehicle"};
 };
 
 }  // namespace xpmarl
