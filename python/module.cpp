@@ -211,7 +211,7 @@ PYBIND11_MODULE(xpmarl_sumo, m) {
       .def("observation_space", &ParallelEnv::observationSpace, py::return_value_policy::reference_internal)
       .def("action_space", &ParallelEnv::actionSpace, py::return_value_policy::reference_internal)
       .def("render", [](const ParallelEnv&) { return py::none(); },
-           "sumo-gui draws every step itself with render_mode='human'; returns None")
+           "render_mode='human': sumo-gui draws every step itself (xpmarl-sumo's live view); returns None")
       .def("close", &ParallelEnv::close)
       .def("__enter__", [](ParallelEnv& e) -> ParallelEnv& { return e; }, py::return_value_policy::reference)
       .def("__exit__", [](ParallelEnv& e, py::args) { e.close(); })
@@ -233,6 +233,7 @@ PYBIND11_MODULE(xpmarl_sumo, m) {
             for (int i = 0; i < n; ++i)
               if (!given[i]) throw py::key_error("scores: no priority score for " + e.possibleAgents()[i]);
             const std::vector<int> rank = rankByPriority(s);
+            e.setDecisionRank(rank);
             PythonDecisionPolicy python_policy(std::move(policy), kXpObservationSize, e.possibleAgents());
             const PropagationOutcome out = propagateWithPython(
                 env.last().observations, agentNeighbours(env.last().neighbours, n), rank, python_policy, sequential);
@@ -290,7 +291,13 @@ PYBIND11_MODULE(xpmarl_sumo, m) {
       .def_property_readonly("is_learned", &Controller::isLearned)
       .def_property_readonly("last_rank", &Controller::lastRank)
       .def(
-          "act", [](Controller& c, ParallelEnv& env) { return actionDict(c.act(env.env())); }, py::arg("env"),
+          "act",
+          [](Controller& c, ParallelEnv& env) {
+            py::dict actions = actionDict(c.act(env.env()));
+            env.setDecisionRank(c.lastRank());
+            return actions;
+          },
+          py::arg("env"),
           "Actions for the environment's last step, exactly as xpmarl-sumo's controller chooses them")
       .def(
           "act",

@@ -74,6 +74,7 @@ ParallelEnv::ParallelEnv(ParallelEnvDef def) : def_(std::move(def)) {
   if (!def_.rules.empty())
     env_def.scenario.rules = def_.rules == "training" ? EpisodeRules::Training : EpisodeRules::Testing;
   env_ = std::make_unique<XpEnv>(env_def);
+  if (run.gui) view_ = std::make_unique<LiveView>(LiveViewDef{}, env_->sim().sumo());
 
   width_ = controllerHasActionSlots(def_.model) ? kXpObservationSize : kObservationSize;
   const int n = env_->agentCount();
@@ -161,6 +162,8 @@ py::tuple ParallelEnv::reset(std::optional<std::uint64_t> seed) {
     s = episodeSeed(def_.run.seed, ++episode_);
   }
   const EnvStep& st = e.reset(s);
+  if (view_) view_->start(e);
+  decision_rank_.clear();
   running_ = true;
   steps_in_episode_ = 0;
   return py::make_tuple(observationDict(st), infoDict(st));
@@ -184,8 +187,12 @@ py::tuple ParallelEnv::step(const py::dict& actions) {
   for (int i = 0; i < n; ++i)
     if (!given[i]) throw py::key_error("no action for " + names_[i] + " (every agent acts every step)");
 
+  std::vector<std::array<int, 2>> decision_neighbours;
+  if (view_) decision_neighbours = e.last().neighbours;
   const EnvStep& st = e.step(commands);
   ++steps_in_episode_;
+  if (view_) view_->update(e, steps_in_episode_, decision_rank_, decision_neighbours);
+  decision_rank_.clear();
   metrics_.record(st.collisions, st.speeds, st.centerline_distances);
   const bool truncated = st.truncated || steps_in_episode_ >= def_.run.steps;
   const bool terminated = st.done && !truncated;
@@ -202,6 +209,7 @@ py::tuple ParallelEnv::step(const py::dict& actions) {
 
 void ParallelEnv::close() {
   if (!env_) return;
+  view_.reset();
   env_->sim().sumo().close();
   env_.reset();
   running_ = false;

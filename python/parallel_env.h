@@ -6,7 +6,7 @@
 // slots zero, as an agent sees them when no higher-ranked neighbour has acted (fill them with propagate()).
 // Actions are [speed m/s, steering rad] per agent. When the episode ends (training rules: any collision;
 // testing rules: the scenario's last step; or the `steps` option) every agent is terminated or truncated
-// and `agents` is empty until reset(). Errors: KeyError for an unknown or missing agent, ValueError for a
+// and `agents` is empty until reset(). render_mode "human" runs sumo-gui with xpmarl-sumo's live view. Errors: KeyError for an unknown or missing agent, ValueError for a
 // wrong shape, xpmarl_sumo.Error (C++ xpmarl::Error) for the rest, a NaN action or a SUMO failure included.
 #include <cstdint>
 #include <memory>
@@ -20,6 +20,7 @@
 
 #include "env/run_metrics.h"
 #include "env/xp_env.h"
+#include "live_view.h"
 #include "run_config.h"
 
 namespace xpmarl {
@@ -68,6 +69,9 @@ class ParallelEnv {
   pybind11::dict metrics() const;
   // Per agent: the names of its 2 observed neighbours that are agents (None: a SUMO vehicle or none).
   pybind11::dict neighbourAgents() const;
+  // render_mode "human": the rank (rank[0] acts first) of the actions the next step() executes, for the live
+  // view's colours and lines (propagate() and controllers acting on the env set it).
+  void setDecisionRank(std::vector<int> rank) { decision_rank_ = std::move(rank); }
 
  private:
   pybind11::dict observationDict(const EnvStep& st) const;
@@ -81,6 +85,8 @@ class ParallelEnv {
   std::uint64_t episode_ = 0;
   int steps_in_episode_ = 0;
   RunMetrics metrics_;
+  std::unique_ptr<LiveView> view_;  // render_mode "human"
+  std::vector<int> decision_rank_;
   std::vector<BoxSpace> observation_spaces_, action_spaces_;
   // Python strings made once: the dict keys of every step.
   std::vector<pybind11::str> keys_;

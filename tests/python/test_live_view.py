@@ -56,3 +56,23 @@ def test_gui_frames_show_the_map_and_the_ranks(xvfb, binary_dir, source_dir, tmp
         out = tmp_path / "run.mp4"
         subprocess.run([str(source_dir / "evaluation/make_video.sh"), str(frames), str(out)], check=True)
         assert out.stat().st_size > 1000
+
+
+def test_python_render_mode_human_runs_the_live_view(xvfb, binary_dir):
+    script = """
+import numpy as np, xpmarl_sumo as xs
+with xs.parallel_env(scenario="cpm_intersection", model="m1", seed=0, render_mode="human") as env:
+    assert env.render_mode == "human"
+    controller = xs.load_controller("m1")
+    env.reset()
+    for _ in range(5):
+        env.step(controller.act(env))
+        assert env.render() is None
+print("ok")
+"""
+    import os
+    import sys
+    run = subprocess.run(XVFB + [sys.executable, "-c", script], capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, PYTHONPATH=str(binary_dir / "python")))
+    # libtraci prints its connection retries on stdout.
+    assert run.returncode == 0 and run.stdout.strip().splitlines()[-1] == "ok", run.stdout + run.stderr
