@@ -59,3 +59,15 @@ def test_generated_network_with_traffic(binary_dir, tmp_path, make_env):
     env.reset()
     for _ in range(50):
         env.step({a: env.action_space(a).sample() for a in env.possible_agents})
+
+
+def test_fcd_output_and_background_options(make_env, tmp_path):
+    fcd = tmp_path / "run.fcd.xml"
+    env = make_env(scenario="cpm_full", model="m2", seed=0, agents=5, background=3, fcd_output=str(fcd))
+    assert len(env.possible_agents) == 5
+    env.reset()
+    for _ in range(30):
+        env.step({a: np.array([0.5, 0.0]) for a in env.possible_agents})
+    env.close()
+    text = fcd.read_text()
+    assert 'id="cav0.' in text and 'id="bg' in text
