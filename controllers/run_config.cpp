@@ -11,6 +11,9 @@ namespace xpmarl {
 
 std::string defaultModelsDir() { return XPMARL_MODELS_DIR; }
 std::string defaultNet() { return XPMARL_DEFAULT_NET; }
+std::string shippedPolicy(const std::string& models_dir, const std::string& controller) {
+  return models_dir + "/" + controller + ".pt";
+}
 
 ControllerSpec controllerSpec(const RunConfig& c) {
   ControllerSpec spec;
@@ -34,7 +37,7 @@ void validateRunConfig(RunConfig& c) {
   if (c.zero_slots && (c.controller == "rule" || c.controller == "m2"))
     problems.push_back("--zero-slots: " + c.controller + " has no action slots (m1, m3, m4, m5 have)");
   if (c.controller != "rule" && c.policy.empty()) {
-    const std::string shipped = c.models_dir + "/" + c.controller + ".pt";
+    const std::string shipped = shippedPolicy(c.models_dir, c.controller);
     if (isRegularFile(shipped))
       c.policy = shipped;
     else

@@ -14,6 +14,8 @@ namespace xpmarl {
 
 // Where the trained policies of the project live (its models/ directory, fixed at build time).
 std::string defaultModelsDir();
+// The trained policy shipped for a model: <models_dir>/<controller>.pt (it may not exist: only m1, m2 are shipped).
+std::string shippedPolicy(const std::string& models_dir, const std::string& controller);
 // The network a run without --net and --scenario drives on: the project's sumo_net/cpm.net.xml (fixed at
 // build time, as the models directory).
 std::string defaultNet();

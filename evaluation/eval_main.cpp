@@ -67,7 +67,7 @@ xpmarl::EvalModel modelOf(const std::string& spec, const std::string& models_dir
   if (colon != std::string::npos) {
     m.policy = spec.substr(colon + 1);
   } else {
-    m.policy = models_dir + "/" + m.controller + ".pt";
+    m.policy = xpmarl::shippedPolicy(models_dir, m.controller);
     if (!xpmarl::isRegularFile(m.policy))
       problems.push_back("--controller " + spec + ": no trained policy '" + m.policy + "'; give " + m.controller +
                          ":FILE (or " + m.controller + ":random for untrained networks)");

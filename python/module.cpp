@@ -141,7 +141,7 @@ std::unique_ptr<Controller> loadController(const std::string& name, const std::s
   spec.name = name;
   spec.policy = policy;
   if (name != "rule" && policy.empty()) {
-    spec.policy = (models_dir.empty() ? defaultModelsDir() : models_dir) + "/" + name + ".pt";
+    spec.policy = shippedPolicy(models_dir.empty() ? defaultModelsDir() : models_dir, name);
     if (!isRegularFile(spec.policy))
       throw ConfigError({"controller " + name + ": no trained policy '" + spec.policy +
                          "'; give policy=FILE (or policy='random' for untrained networks)"});
