@@ -205,6 +205,20 @@ TEST(RunConfigTest, MissingValueAndFlagValues) {
   EXPECT_EQ(problemsOf({"--net", d.net, "--gui=maybe"}).size(), 1u);
 }
 
+TEST(RunConfigTest, LiveViewOptionsNeedTheGui) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(problemsOf({"--net", d.net, "--realtime", "--screenshot-dir", d.dir + "/frames"}),
+            (Lines{"--realtime: only with --gui", "--screenshot-dir: only with --gui"}));
+  const RunConfig c = parseRunCommandLine({"--net", d.net, "--gui", "--realtime", "--screenshot-dir",
+                                           d.dir + "/frames", "--screenshot-every", "5"})
+                          .config;
+  EXPECT_TRUE(c.realtime);
+  EXPECT_EQ(c.screenshot_dir, d.dir + "/frames");
+  EXPECT_EQ(c.screenshot_every, 5);
+  EXPECT_EQ(problemsOf({"--net", d.net, "--gui", "--screenshot-dir", "/nonexistent/frames"}).size(), 1u);
+  EXPECT_EQ(problemsOf({"--net", d.net, "--gui", "--screenshot-every", "0"}).size(), 1u);
+}
+
 TEST(RunConfigTest, AgentsAndStepsMustBePositiveIntegers) {
   const NetDir d = netWithDefaultRoutes();
   for (const std::string opt : {"agents", "steps"}) {
@@ -488,7 +502,8 @@ TEST(RunConfigTest, HelpSkipsValidation) {
                           "--controller NAME", "--policy FILE|random", "--models-dir DIR", "--sequential",
                           "--sample-actions", "--stale-respawn-observation", "--noise-reference-layout",
                           "--obs-output FILE", "--events-output FILE", "--background N", "--fcd-output FILE",
-                          "--metrics-output FILE", "--sumo-log FILE", "--gui", "--sumo-port PORT", "--sumo-host HOST",
+                          "--metrics-output FILE", "--sumo-log FILE", "--gui", "--realtime", "--screenshot-dir DIR",
+                          "--screenshot-every N", "--sumo-port PORT", "--sumo-host HOST",
                           "--vmas-drag on|off", "--cav-type TYPE", "--time-to-teleport S", "--quiet", "--config FILE",
                           "--help"})
     EXPECT_NE(text.find(opt), std::string::npos) << opt;
