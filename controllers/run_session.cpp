@@ -9,9 +9,9 @@
 #include "core/error.h"
 #include "core/seed.h"
 #include "event_log.h"
-#include "live_view.h"
 #include "io/paths.h"
 #include "io/progress.h"
+#include "live_view.h"
 
 namespace xpmarl {
 namespace {
