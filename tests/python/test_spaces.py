@@ -40,7 +40,7 @@ def test_m2_observations_have_32_values(xs, make_env):
     env.close()
 
 
-def test_generated_scenario_file(xs, source_dir, make_env):
+def test_scenario_json_path(xs, source_dir, make_env):
     # A scenario JSON path works as the shipped names do.
     env = make_env(scenario=str(source_dir / "sumo_net/scenarios/cpm_merge_in.json"), model="m2", seed=1)
     observations, _ = env.reset()
