@@ -14,12 +14,12 @@
 #include <thread>
 #include <vector>
 
+#include "cli.h"
 #include "core/error.h"
 #include "eval_figures.h"
 #include "eval_jobs.h"
 #include "eval_protocol.h"
 #include "io/atomic_file.h"
-#include "io/cli.h"
 #include "io/paths.h"
 #include "rl/torch_policy.h"
 #include "run_session.h"
@@ -67,7 +67,7 @@ xpmarl::EvalModel modelOf(const std::string& spec, const std::string& models_dir
   if (colon != std::string::npos) {
     m.policy = spec.substr(colon + 1);
   } else {
-    m.policy = models_dir + "/" + m.controller + ".pt";
+    m.policy = xpmarl::shippedPolicy(models_dir, m.controller);
     if (!xpmarl::isRegularFile(m.policy))
       problems.push_back("--controller " + spec + ": no trained policy '" + m.policy + "'; give " + m.controller +
                          ":FILE (or " + m.controller + ":random for untrained networks)");

@@ -1,4 +1,4 @@
-// Every program's command line answers alike (src/io/cli.h): --help exits 0 with the help on stdout, even next to
+// Every program's command line answers alike (cli/cli.h): --help exits 0 with the help on stdout, even next to
 // bad options; a value that is not a number, or out of range, is one line "<program>: error: ..." and exit 2
 // before any work. Runs the built binaries.
 #include <gtest/gtest.h>

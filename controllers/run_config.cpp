@@ -1,4 +1,6 @@
-#include "io/run_config.h"
+#include "run_config.h"
+
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -9,19 +11,20 @@ namespace xpmarl {
 
 std::string defaultModelsDir() { return XPMARL_MODELS_DIR; }
 std::string defaultNet() { return XPMARL_DEFAULT_NET; }
-
-const std::vector<std::string>& knownControllers() {
-  static const std::vector<std::string> names{"rule", "m1", "m2", "m3", "m4", "m5"};
-  return names;
+std::string shippedPolicy(const std::string& models_dir, const std::string& controller) {
+  return models_dir + "/" + controller + ".pt";
 }
 
-std::string controllerNameProblem(const std::string& name) {
-  std::string known;
-  for (const auto& k : knownControllers()) {
-    if (k == name) return "";
-    known += (known.empty() ? "" : ", ") + k;
-  }
-  return "unknown controller '" + name + "' (known: " + known + ")";
+ControllerSpec controllerSpec(const RunConfig& c) {
+  ControllerSpec spec;
+  spec.name = c.controller;
+  spec.policy = c.policy;
+  spec.seed = c.seed;
+  spec.level_batched = !c.sequential;
+  spec.sample_actions = c.sample_actions;
+  spec.noise_reference_layout = c.noise_reference_layout;
+  spec.zero_slots = c.zero_slots;
+  return spec;
 }
 
 void validateRunConfig(RunConfig& c) {
@@ -34,7 +37,7 @@ void validateRunConfig(RunConfig& c) {
   if (c.zero_slots && (c.controller == "rule" || c.controller == "m2"))
     problems.push_back("--zero-slots: " + c.controller + " has no action slots (m1, m3, m4, m5 have)");
   if (c.controller != "rule" && c.policy.empty()) {
-    const std::string shipped = c.models_dir + "/" + c.controller + ".pt";
+    const std::string shipped = shippedPolicy(c.models_dir, c.controller);
     if (isRegularFile(shipped))
       c.policy = shipped;
     else
@@ -64,6 +67,10 @@ void validateRunConfig(RunConfig& c) {
   if (!c.fcd_output.empty()) checkOutputFile("--fcd-output", c.fcd_output, problems);
   if (!c.metrics_output.empty()) checkOutputFile("--metrics-output", c.metrics_output, problems);
   if (!c.sumo_log.empty()) checkOutputFile("--sumo-log", c.sumo_log, problems);
+  if (!c.gui && c.realtime) problems.push_back("--realtime: only with --gui");
+  if (!c.gui && !c.screenshot_dir.empty()) problems.push_back("--screenshot-dir: only with --gui");
+  if (!c.screenshot_dir.empty() && !std::filesystem::is_directory(c.screenshot_dir))
+    checkOutputFile("--screenshot-dir", c.screenshot_dir, problems);  // a directory it can make
   if (remote) {
     // A running server was started with its own options; ours cannot reach it.
     if (!c.fcd_output.empty()) problems.push_back("--fcd-output: not available with --sumo-port (start the server with --fcd-output)");
@@ -95,6 +102,9 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"metrics_output", c.metrics_output},
                         {"sumo_log", c.sumo_log},
                         {"gui", c.gui},
+                        {"realtime", c.realtime},
+                        {"screenshot_dir", c.screenshot_dir},
+                        {"screenshot_every", c.screenshot_every},
                         {"sumo_port", c.sumo_port},
                         {"sumo_host", c.sumo_host},
                         {"vmas_drag", c.vmas_drag},

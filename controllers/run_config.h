@@ -8,10 +8,14 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "controller_factory.h"
+
 namespace xpmarl {
 
 // Where the trained policies of the project live (its models/ directory, fixed at build time).
 std::string defaultModelsDir();
+// The trained policy shipped for a model: <models_dir>/<controller>.pt (it may not exist: only m1, m2 are shipped).
+std::string shippedPolicy(const std::string& models_dir, const std::string& controller);
 // The network a run without --net and --scenario drives on: the project's sumo_net/cpm.net.xml (fixed at
 // build time, as the models directory).
 std::string defaultNet();
@@ -40,6 +44,9 @@ struct RunConfig {
   std::string metrics_output;
   std::string sumo_log;
   bool gui = false;
+  bool realtime = false;                 // --gui: steps paced at 50 ms of wall time
+  std::string screenshot_dir;            // --gui: PNG frames of the live view (live_view.h)
+  int screenshot_every = 1;
   int sumo_port = 0;                    // > 0 without --gui: connect to a running SUMO server
   std::string sumo_host = "127.0.0.1";
   bool vmas_drag = true;
@@ -48,10 +55,9 @@ struct RunConfig {
   bool progress = true;
 };
 
-// The names --controller accepts: rule, m1 .. m5.
-const std::vector<std::string>& knownControllers();
-// "" for a known controller name, else "unknown controller 'NAME' (known: rule, m1, ..., m5)".
-std::string controllerNameProblem(const std::string& name);
+// The controller of the run, for makeController (controller_factory.h; --controller names are its
+// knownControllers()).
+ControllerSpec controllerSpec(const RunConfig& config);
 
 // Fills what follows from other settings (the default net of a generic run, the route and vType files
 // beside the net, the shipped policy of a model) and checks the files and combinations. Throws ConfigError
