@@ -47,6 +47,19 @@ def read_csv(path):
         fail(f"'{path}': not an xpmarl-train train.csv")
 
 
+def read_port(path):
+    """The per-iteration rewards of a run of the reference's training port (../shared/reftrain train.csv)."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        fail(f"'{path}': {e.strerror}")
+    try:
+        return [float(r["episode_reward_mean_raw"]) for r in rows]
+    except (KeyError, ValueError):
+        fail(f"'{path}': not a train.csv of the reference's training port (no episode_reward_mean_raw)")
+
+
 def read_reference(path):
     try:
         with open(path) as f:
@@ -74,6 +87,8 @@ def main():
     p.add_argument("--out", default="models/learning_curves.png")
     p.add_argument("--smooth", type=int, default=5, help="moving-average window in iterations (default 5)")
     p.add_argument("--reference", action="append", default=[], help="LABEL=DATA_JSON of a SigmaRL run")
+    p.add_argument("--port", action="append", default=[],
+                   help="LABEL=CSV[,CSV...]: runs of the reference's training port (../shared/reftrain), one per seed")
     p.add_argument("--table", help="write the reward windows of every seed and reference as Markdown")
     p.add_argument("runs", nargs="+", help="LABEL=CSV[,CSV...]")
     a = p.parse_args()
@@ -102,6 +117,15 @@ def main():
             ax_c.fill_between(it, [min(c[i] for c in colls) for i in it], [max(c[i] for c in colls) for i in it],
                               color=line.get_color(), alpha=0.2)
         ax_c.plot(it, [sum(c[i] for c in colls) / len(colls) for i in it], color=line.get_color(), label=label)
+    for spec in a.port:
+        label, files = split(spec)
+        for k, path in enumerate(files.split(",")):
+            r = read_port(path)
+            if not r:
+                fail(f"'{path}': no iterations")
+            name = f"{label} s{k + 1}" if "," in files else label
+            columns.append((name, r))
+            ax_r.plot(range(len(r)), smooth(r, a.smooth), ":", label=f"{name} (reference's training, {len(r)} iterations)")
     for spec in a.reference:
         label, path = split(spec)
         r = read_reference(path)
