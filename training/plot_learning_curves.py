@@ -35,12 +35,16 @@ class OneLineParser(argparse.ArgumentParser):
         fail(message + " (see --help)")
 
 
-def read_csv(path):
+def read_rows(path):
     try:
         with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
+            return list(csv.DictReader(f))
     except OSError as e:
         fail(f"'{path}': {e.strerror}")
+
+
+def read_csv(path):
+    rows = read_rows(path)
     try:
         return ([float(r["mean_episode_reward"]) for r in rows], [100.0 * float(r["collision_rate"]) for r in rows])
     except (KeyError, ValueError):
@@ -50,12 +54,7 @@ def read_csv(path):
 def read_port(path):
     """The per-iteration rewards of a run of the reference's training port (../shared/reftrain train.csv)."""
     try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        fail(f"'{path}': {e.strerror}")
-    try:
-        return [float(r["episode_reward_mean_raw"]) for r in rows]
+        return [float(r["episode_reward_mean_raw"]) for r in read_rows(path)]
     except (KeyError, ValueError):
         fail(f"'{path}': not a train.csv of the reference's training port (no episode_reward_mean_raw)")
 
