@@ -19,17 +19,6 @@
 namespace xpmarl {
 namespace {
 
-std::string oneLine(std::string text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '\n')
-      out += "; ";
-    else
-      out += c;
-  }
-  return out;
-}
-
 // Plain decimal integer text (an optional sign, then digits) into a 64-bit value; false otherwise.
 template <typename T>
 bool parseDecimal(const std::string& text, T& out) {

@@ -38,8 +38,12 @@ void EventLog::step(const XpEnv& env, int step, int episode, const std::vector<C
   if (!out_) throw Error("--events-output '" + path_ + "': write failed");
 }
 
-void EventLog::close(int steps) {
-  out_ << steps - 1 << ",,,end,,,,,,,,,,,,,,,,,,,,,,\n";
+void EventLog::close(int steps) { finish(std::to_string(steps - 1) + ",,,end,,,,,,,,,,,,,,,,,,,,,,\n"); }
+
+void EventLog::fail(int step) { finish(std::to_string(step) + ",,,failed,,,,,,,,,,,,,,,,,,,,,,\n"); }
+
+void EventLog::finish(const std::string& row) {
+  out_ << row;
   out_.flush();
   if (!out_) throw Error("--events-output '" + path_ + "': write failed");
   out_.close();

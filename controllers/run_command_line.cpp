@@ -134,6 +134,11 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
       ->type_name("PORT")
       ->transform(integerIn(0, 65535));
   app.add_option("--sumo-host", c.sumo_host, "host of the SUMO server")->type_name("HOST");
+  app.add_option("--sumo-order", c.sumo_order,
+                 "with --sumo-port: this client's execution order on a server started with --num-clients (TraCI "
+                 "setOrder; lower steps first); 0: the only client")
+      ->type_name("K")
+      ->transform(integerIn(0, 1000000));
   app.add_option("--vmas-drag", c.vmas_drag, "VMAS velocity filter of the CPM reproduction (on|off)")
       ->type_name("on|off")
       ->default_str("on")

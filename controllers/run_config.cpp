@@ -75,6 +75,8 @@ void validateRunConfig(RunConfig& c) {
     // A running server was started with its own options; ours cannot reach it.
     if (!c.fcd_output.empty()) problems.push_back("--fcd-output: not available with --sumo-port (start the server with --fcd-output)");
     if (!c.sumo_log.empty()) problems.push_back("--sumo-log: not available with --sumo-port (start the server with --error-log)");
+  } else if (c.sumo_order > 0) {
+    problems.push_back("--sumo-order: only with --sumo-port (a server that other TraCI clients share)");
   }
   if (!problems.empty()) throw ConfigError(problems);
 }
@@ -107,6 +109,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"screenshot_every", c.screenshot_every},
                         {"sumo_port", c.sumo_port},
                         {"sumo_host", c.sumo_host},
+                        {"sumo_order", c.sumo_order},
                         {"vmas_drag", c.vmas_drag},
                         {"cav_type", c.cav_type},
                         {"time_to_teleport", c.time_to_teleport},

@@ -49,6 +49,7 @@ struct RunConfig {
   int screenshot_every = 1;
   int sumo_port = 0;                    // > 0 without --gui: connect to a running SUMO server
   std::string sumo_host = "127.0.0.1";
+  int sumo_order = 0;                   // > 0 with --sumo-port: our place among several TraCI clients (setOrder)
   bool vmas_drag = true;
   std::string cav_type;                  // SUMO vType of CAVs and background; empty: the scenario's (cpm_lab)
   double time_to_teleport = -1;          // SUMO's --time-to-teleport for jams of background traffic

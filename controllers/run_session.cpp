@@ -23,6 +23,7 @@ CoSimulationDef coSimulationDef(const RunConfig& c) {
                  : (c.sumo_port > 0 ? SumoConnectionDef::Mode::Remote : SumoConnectionDef::Mode::Embedded);
   s.host = c.sumo_host;
   s.port = c.sumo_port;
+  s.client_order = c.sumo_order;
   s.seed = static_cast<int>(c.seed % 2147483647ULL);
   s.fcd_output = c.fcd_output;
   s.log_file = c.sumo_log;
@@ -134,41 +135,61 @@ RunResult runSession(const RunConfig& config_in, Controller& controller, std::os
     view = std::make_unique<LiveView>(view_def, env.sim().sumo());
     view->start(env);
   }
-  for (int t = 0; t < config.steps; ++t) {
-    const std::vector<CavCommand> actions = controller.act(env);
-    if (obs_out.is_open()) writeObservations(obs_out, t, controller, actions);
-    std::vector<std::array<int, 2>> decision_neighbours;
-    if (view) decision_neighbours = env.last().neighbours;
-    const EnvStep& st = env.step(actions);
-    if (view) view->update(env, t + 1, controller.lastRank(), decision_neighbours);
-    if (events) events->step(env, t, static_cast<int>(episode), actions);
-    metrics.record(st.collisions, st.speeds, st.centerline_distances);
-    result.sumo_collisions += static_cast<std::int64_t>(st.sumo_collisions.size());
-    for (bool r : st.respawned) result.respawns += r;
-    for (double r : st.rewards) result.reward_sum += r;
-    for (const CollisionRecord& c : st.collision_records)
-      if (c.agent_vehicle) ++result.agent_vehicle_contacts[contactKindName(c.contact)];
-    result.world_vehicles_mean += static_cast<double>(env.sim().background().size());
-    result.background_running_mean += env.sim().runningOwnBackground();
-    result.background_running_max = std::max(result.background_running_max, env.sim().runningOwnBackground());
-    if (st.done && t + 1 < config.steps) {
-      ++result.episodes;
-      env.reset(episodeSeed(config.seed, ++episode));
-      if (events) events->reset(env, t, static_cast<int>(episode));
+  int done = 0;  // complete steps: recorded, and the next episode's reset made where one ended
+  try {
+    for (int t = 0; t < config.steps; ++t) {
+      const std::vector<CavCommand> actions = controller.act(env);
+      if (obs_out.is_open()) writeObservations(obs_out, t, controller, actions);
+      std::vector<std::array<int, 2>> decision_neighbours;
+      if (view) decision_neighbours = env.last().neighbours;
+      const EnvStep& st = env.step(actions);
+      if (view) view->update(env, t + 1, controller.lastRank(), decision_neighbours);
+      if (events) events->step(env, t, static_cast<int>(episode), actions);
+      metrics.record(st.collisions, st.speeds, st.centerline_distances);
+      result.sumo_collisions += static_cast<std::int64_t>(st.sumo_collisions.size());
+      for (bool r : st.respawned) result.respawns += r;
+      for (double r : st.rewards) result.reward_sum += r;
+      for (const CollisionRecord& c : st.collision_records)
+        if (c.agent_vehicle) ++result.agent_vehicle_contacts[contactKindName(c.contact)];
+      result.world_vehicles_mean += static_cast<double>(env.sim().background().size());
+      result.background_running_mean += env.sim().runningOwnBackground();
+      result.background_running_max = std::max(result.background_running_max, env.sim().runningOwnBackground());
+      if (st.done && t + 1 < config.steps) {
+        ++result.episodes;
+        env.reset(episodeSeed(config.seed, ++episode));
+        if (events) events->reset(env, t, static_cast<int>(episode));
+      }
+      done = t + 1;
+      line.update(done);
     }
-    line.update(t + 1);
+  } catch (const std::exception& e) {
+    // std::exception, not only Error: whatever stops the run (a LibTorch error too) leaves the outputs whole.
+    result.failure = RunFailure{done, oneLine(e.what())};
   }
-  line.finish(config.steps);
-  if (events) events->close(config.steps);
-  if (config.steps > 0) {
-    result.world_vehicles_mean /= config.steps;
-    result.background_running_mean /= config.steps;
+  line.finish(done);
+  if (events) {
+    try {
+      if (result.failure) events->fail(done); else events->close(done);
+    } catch (const Error& e) {
+      if (!result.failure) throw;
+      result.failure->message += std::string("; then ") + e.what();
+    }
+  }
+  if (done > 0) {
+    result.world_vehicles_mean /= done;
+    result.background_running_mean /= done;
   }
   result.wall_seconds = line.elapsedSeconds();
   result.metrics = metrics.summary();
-  env.sim().sumo().close();
+  env.sim().sumo().close();  // SUMO ends its FCD file: valid XML up to the last full step
+  if (result.failure) throw RunFailed(std::move(result));
   return result;
 }
+
+RunFailed::RunFailed(RunResult partial_result)
+    : Error("step " + std::to_string(partial_result.failure->step) + " of " +
+            std::to_string(partial_result.config.steps) + " failed: " + partial_result.failure->message),
+      partial(std::move(partial_result)) {}
 
 std::string backgroundShortfall(const RunResult& r) {
   const int asked = r.config.background;
@@ -208,6 +229,9 @@ nlohmann::json toJson(const RunResult& r) {
                         {"sumo_version", r.sumo_version},
                         {"seed", config.seed},
                         {"wall_seconds", r.wall_seconds},
+                        {"complete", !r.failure},
+                        {"failure", r.failure ? nlohmann::json{{"step", r.failure->step}, {"message", r.failure->message}}
+                                              : nlohmann::json(nullptr)},
                         {"config", toJson(config)}};
 }
 

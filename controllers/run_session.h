@@ -4,19 +4,31 @@
 // once and the others keep running), `steps` control steps, metrics as in §6.2. Under training rules an
 // episode that ends is followed by a full reset with episodeSeed(run seed, episode) (core/seed.h), as the
 // rollout collector resets its fragments.
-#include <ostream>
+//
+// A run that fails part-way (SUMO throws: a vehicle removed by another TraCI client, a route SUMO rejects at
+// insertion; a command that is not finite; an output that cannot be written) ends with RunFailed: the FCD
+// (SUMO is closed, so its XML is complete up to the last full step), the events CSV (a last "failed" row) and
+// the result of the steps before the failure are kept, and what() is one line naming the step.
 #include <map>
+#include <optional>
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "controller.h"
+#include "core/error.h"
 #include "env/run_metrics.h"
 #include "env/scenario.h"
 #include "env/xp_env.h"
 #include "run_config.h"
 
 namespace xpmarl {
+
+struct RunFailure {
+  int step = 0;         // the control step that failed; steps 0..step-1 are complete and in the metrics
+  std::string message;  // the cause: SUMO's message with the call and the vehicle, or our own
+};
 
 struct RunResult {
   RunConfig config;  // resolved: the scenario's values filled in
@@ -36,13 +48,21 @@ struct RunResult {
   std::string controller;
   bool learned_policy = false;
   double wall_seconds = 0;
+  std::optional<RunFailure> failure;  // set: the run stopped there (metrics JSON: "complete": false)
+};
+
+// The run failed at failure->step; partial holds the result of the steps before it.
+struct RunFailed : Error {
+  explicit RunFailed(RunResult partial);
+  RunResult partial;
 };
 
 // A shortfall the caller should tell the user about, or "" : --background N asked for, but SUMO found room for
 // fewer than 95 % of N on average (the rest waited in its insertion queue).
 std::string backgroundShortfall(const RunResult& result);
 
-// progress: where the progress line goes (nullptr: none).
+// progress: where the progress line goes (nullptr: none). Throws RunFailed for a failure after the start
+// (errors while SUMO loads or the outputs open are plain Errors: nothing has run).
 RunResult runSession(const RunConfig& config, Controller& controller, std::ostream* progress);
 nlohmann::json toJson(const RunResult& result);
 // The environment of a run (resolveScenario, then the co-simulation settings: SUMO connection, outputs,

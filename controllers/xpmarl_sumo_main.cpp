@@ -1,5 +1,6 @@
 // xpmarl-sumo: CAVs under a controller on a SUMO network, with metrics, FCD and a progress line.
-// Exit codes: 0 done, 2 bad input or a SUMO failure (one line per problem on stderr).
+// Exit codes: 0 done, 2 bad input or a SUMO failure (one line per problem on stderr). A run that fails part-way
+// still writes --metrics-output, over the steps before the failure and marked "complete": false.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -50,7 +51,14 @@ int main(int argc, char** argv) {
     const xpmarl::RunConfig& config = command_line.config;
     xpmarl::useTorchThreads(1);  // one CAV step is a few tiny passes: threads would only add overhead
     auto controller = xpmarl::makeController(xpmarl::controllerSpec(config));
-    xpmarl::RunResult result = xpmarl::runSession(config, *controller, &std::cerr);
+    xpmarl::RunResult result;
+    try {
+      result = xpmarl::runSession(config, *controller, &std::cerr);
+    } catch (const xpmarl::RunFailed& failed) {
+      if (!config.metrics_output.empty())
+        xpmarl::writeFileAtomically(config.metrics_output, xpmarl::toJson(failed.partial).dump(2) + "\n");
+      throw;
+    }
     printSummary(result);
     if (const std::string w = xpmarl::backgroundShortfall(result); !w.empty())
       std::fprintf(stderr, "xpmarl-sumo: warning: %s\n", w.c_str());

@@ -72,6 +72,8 @@ def summarize_ours(files, steps_override):
                 dl, dr = float(r["dist_left_min"]), float(r["dist_right_min"])
                 al.append({"path": path_id(r["path"]), "side": "L" if dl < dr else "R",
                            "since_spawn": int(r["steps_since_spawn"]), "x": float(r["x"]), "y": float(r["y"])})
+        if rows and rows[-1]["event"] == "failed":
+            fail(f"'{path}': the run failed at step {rows[-1]['step']} (its metrics JSON says why)")
         if not rows or rows[-1]["event"] != "end":
             fail(f"'{path}': no end row (an unfinished run?)")
         steps += last + 1

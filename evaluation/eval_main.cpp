@@ -189,7 +189,12 @@ int evaluate(int argc, char** argv) {
     std::fprintf(stderr, "xpmarl-eval: %zu models x %d runs in %.1f s (%s)\n", protocol.models.size(), protocol.runs,
                  seconds, processes == 1 ? "in this process" : (std::to_string(processes) + " worker processes").c_str());
   }
-  return 0;
+  // Failed runs: the outputs above hold the others; the evaluation as a whole did not succeed.
+  for (const auto& e : report.at("models"))
+    for (const auto& f : e.at("failed_runs"))
+      std::fprintf(stderr, "xpmarl-eval: error: %s seed %s: %s\n", e.at("model").get<std::string>().c_str(),
+                   f.at("seed").dump().c_str(), xpmarl::failedRunLine(f).c_str());
+  return report.at("failed_runs").get<int>() > 0 ? 2 : 0;
 }
 
 }  // namespace

@@ -152,7 +152,11 @@ nlohmann::json EvalRunner::run(int model, std::uint64_t seed) const {
   const EvalModel& m = protocol_.models.at(static_cast<std::size_t>(model));
   const RunConfig c = runConfigFor(protocol_, m, seed);
   const auto controller = makeController(controllerSpec(c), policies_[static_cast<std::size_t>(model)]);
-  return toJson(runSession(c, *controller, nullptr));
+  try {
+    return toJson(runSession(c, *controller, nullptr));
+  } catch (const RunFailed& failed) {
+    return toJson(failed.partial);  // "complete": false; the report lists it and leaves it out of the statistics
+  }
 }
 
 nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<nlohmann::json>>& results) {
@@ -165,13 +169,19 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
                         {"zero_slots", p.zero_slots},
                         {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
                         {"models", nlohmann::json::array()}};
+  std::size_t failed_total = 0;
   for (std::size_t mi = 0; mi < p.models.size(); ++mi) {
     const std::vector<nlohmann::json>& runs = results.at(mi);
     if (runs.empty()) throw Error("evaluation: no runs of model " + p.models[mi].label);
-    nlohmann::json per_run = nlohmann::json::array();
+    nlohmann::json per_run = nlohmann::json::array(), failed = nlohmann::json::array();
     std::vector<std::vector<double>> values(statKeys().size());
     for (std::size_t seed = 0; seed < runs.size(); ++seed) {
       const nlohmann::json& r = runs[seed];
+      if (!r.at("complete").get<bool>()) {
+        const nlohmann::json& f = r.at("failure");
+        failed.push_back({{"seed", seed}, {"step", f.at("step")}, {"message", f.at("message")}});
+        continue;
+      }
       nlohmann::json row{{"seed", seed}};
       for (const std::string& k : runValueKeys()) row[k] = r.at(k);
       per_run.push_back(row);
@@ -181,13 +191,20 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
                          {"slots_zeroed", p.zero_slots && controllerHasActionSlots(p.models[mi].controller)},
                          {"controller", runs.front().at("controller")},
                          {"learned_policy", runs.front().at("learned_policy")},
-                         {"runs", per_run}};
+                         {"runs", per_run},
+                         {"failed_runs", failed}};
     for (std::size_t k = 0; k < statKeys().size(); ++k) {
+      if (values[k].empty()) {  // every run failed: there is nothing to take a median of
+        entry[statKeys()[k]] = {{"median", nullptr}, {"mean", nullptr}};
+        continue;
+      }
       const Stat s = trimmed(values[k]);
       entry[statKeys()[k]] = {{"median", s.median}, {"mean", s.mean}};
     }
+    failed_total += failed.size();
     report["models"].push_back(entry);
   }
+  report["failed_runs"] = failed_total;
   return report;
 }
 
@@ -196,19 +213,31 @@ std::string evalMarkdown(const nlohmann::json& report) {
       "| model | CR A-A (%) | CR A-L (%) | CR total (%) | CR A-V (%) | rel. avg. speed (%) | CD (%) "
       "| CD, reference's definition (%) | learned |\n"
       "|---|---|---|---|---|---|---|---|---|\n";
+  std::string failures;
   for (const auto& e : report.at("models")) {
-    auto median = [&](const char* key) { return e.at(key).at("median").get<double>(); };
-    char row[1024];
-    const std::string label =
-        e.at("model").get<std::string>() + (e.value("slots_zeroed", false) ? " (action slots held at 0)" : "");
-    std::snprintf(row, sizeof row, "| %s | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %s |\n", label.c_str(),
-                  median("collision_rate_agent_agent"), median("collision_rate_agent_lane"),
-                  median("collision_rate_total"), median("collision_rate_agent_vehicle"),
-                  median("relative_average_speed"), median("centerline_deviation"),
-                  median("centerline_deviation_reference"), e.at("learned_policy").get<bool>() ? "yes" : "no");
-    md += row;
+    auto median = [&](const char* key, const char* format) {
+      const nlohmann::json& v = e.at(key).at("median");
+      if (v.is_null()) return std::string("n/a");
+      char buf[40];
+      std::snprintf(buf, sizeof buf, format, v.get<double>());
+      return std::string(buf);
+    };
+    const std::string model = e.at("model").get<std::string>();
+    const std::string label = model + (e.value("slots_zeroed", false) ? " (action slots held at 0)" : "");
+    md += "| " + label + " | " + median("collision_rate_agent_agent", "%.3f") + " | " +
+          median("collision_rate_agent_lane", "%.3f") + " | " + median("collision_rate_total", "%.3f") + " | " +
+          median("collision_rate_agent_vehicle", "%.3f") + " | " + median("relative_average_speed", "%.2f") + " | " +
+          median("centerline_deviation", "%.2f") + " | " + median("centerline_deviation_reference", "%.2f") + " | " +
+          (e.at("learned_policy").get<bool>() ? "yes" : "no") + " |\n";
+    for (const auto& f : e.at("failed_runs"))
+      failures += "- " + model + " seed " + f.at("seed").dump() + ": " + failedRunLine(f) + "\n";
   }
+  if (!failures.empty()) md += "\nFailed runs, not in the medians:\n" + failures;
   return md;
+}
+
+std::string failedRunLine(const nlohmann::json& f) {
+  return "step " + f.at("step").dump() + " failed: " + f.at("message").get<std::string>();
 }
 
 std::string evalRunsCsv(const nlohmann::json& report) {

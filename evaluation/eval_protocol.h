@@ -51,7 +51,8 @@ class EvalRunner {
  public:
   explicit EvalRunner(const EvalProtocol& protocol);  // throws ConfigError listing every policy that fails
   ~EvalRunner();
-  // The run's metrics JSON (as xpmarl-sumo --metrics-output writes it).
+  // The run's metrics JSON (as xpmarl-sumo --metrics-output writes it); a run that failed part-way
+  // (run_session.h) gives its partial JSON with "complete": false and "failure": {"step", "message"}.
   nlohmann::json run(int model, std::uint64_t seed) const;
 
  private:
@@ -61,11 +62,15 @@ class EvalRunner {
 
 // The report of a finished evaluation. results[m][seed]: the run metrics JSON of model m's run `seed`.
 // {"scenario", "runs", "agents", "background", "sample_actions", "stale_respawn_observation", "zero_slots", "protocol",
-//  "models": [{"model", "controller", "learned_policy", "runs": [{"seed", runValueKeys()...}],
-//              <metric>: {"median", "mean"}}]}
+//  "failed_runs" (how many in all),
+//  "models": [{"model", "controller", "learned_policy", "runs": [{"seed", runValueKeys()...}] (the complete runs),
+//              "failed_runs": [{"seed", "step", "message"}], <metric>: {"median", "mean"} (over the complete
+//              runs; null if none)}]}
 nlohmann::json evalReport(const EvalProtocol& protocol, const std::vector<std::vector<nlohmann::json>>& results);
-// The medians as a Markdown table, one row per model.
+// The medians as a Markdown table, one row per model, then a list of the failed runs if there are any.
 std::string evalMarkdown(const nlohmann::json& report);
+// "step N failed: <message>" for one entry of a model's "failed_runs".
+std::string failedRunLine(const nlohmann::json& failed_run);
 // One row per run: model, seed, runValueKeys().
 std::string evalRunsCsv(const nlohmann::json& report);
 

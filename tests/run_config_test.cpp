@@ -310,6 +310,17 @@ TEST(RunConfigTest, RemoteServerRefusesOutputsItCannotMake) {
             Lines{"--fcd-output: not available with --sumo-port (start the server with --fcd-output)"});
 }
 
+// The execution order among several TraCI clients: only for a server we connect to, an integer >= 0.
+TEST(RunConfigTest, SumoOrderOnlyWithAServer) {
+  const NetDir d = netWithDefaultRoutes();
+  EXPECT_EQ(parseRunCommandLine({"--sumo-port", "9999", "--sumo-order", "2"}).config.sumo_order, 2);
+  EXPECT_EQ(parseRunCommandLine({"--net", d.net}).config.sumo_order, 0);
+  EXPECT_EQ(problemsOf({"--net", d.net, "--sumo-order", "1"}),
+            Lines{"--sumo-order: only with --sumo-port (a server that other TraCI clients share)"});
+  for (const std::string bad : {"-1", "x", "1.5"})
+    EXPECT_EQ(problemsOf({"--sumo-port", "9999", "--sumo-order", bad}).size(), 1u) << bad;
+}
+
 TEST(RunConfigTest, EmptyCavTypeRejected) {
   const NetDir d = netWithDefaultRoutes();
   // CLI11 refuses the empty value itself, in one line.
@@ -503,7 +514,7 @@ TEST(RunConfigTest, HelpSkipsValidation) {
                           "--sample-actions", "--stale-respawn-observation", "--noise-reference-layout",
                           "--obs-output FILE", "--events-output FILE", "--background N", "--fcd-output FILE",
                           "--metrics-output FILE", "--sumo-log FILE", "--gui", "--realtime", "--screenshot-dir DIR",
-                          "--screenshot-every N", "--sumo-port PORT", "--sumo-host HOST",
+                          "--screenshot-every N", "--sumo-port PORT", "--sumo-host HOST", "--sumo-order K",
                           "--vmas-drag on|off", "--cav-type TYPE", "--time-to-teleport S", "--quiet", "--config FILE",
                           "--help"})
     EXPECT_NE(text.find(opt), std::string::npos) << opt;

@@ -106,13 +106,19 @@ TEST_F(ToolBadInput, PlotDensity) {
 }
 
 TEST_F(ToolBadInput, CompareEvents) {
+  write("failed_events.csv",
+        "step,episode_step,episode,event,agent,reason,aa,al,av,x,y,yaw,speed,path,spawn_point,spawn_reason,"
+        "steps_since_spawn,closest_point,s_along_path,dist_left_min,dist_right_min,dist_ref_path,act_speed,"
+        "act_steer,vehicle,contact\n-1,0,0,spawn,0,reset,,,,1,1,0,0.5,path_1,3,,,,,,,,,,,\n"
+        "40,,,failed,,,,,,,,,,,,,,,,,,,,,,\n");
   expectAll(kPython + " " + kSource + "/evaluation/compare_events.py", "compare_events: ",
             {{"--ours missing.csv", "", "No such file"},
              {"--ours garbage.txt", "", "garbage.txt"},
              {"--ours list.json", "", "list.json"},
              {"--ours garbage.txt --steps abc", "", "argument --steps"},
              {"--json", "", "argument --json"},
-             {"--frobnicate", "", "unrecognized arguments"}});
+             {"--frobnicate", "", "unrecognized arguments"},
+             {"--ours failed_events.csv", "", "the run failed at step 40"}});
 }
 
 TEST_F(ToolBadInput, PlotLearningCurves) {

@@ -1,5 +1,7 @@
 #include "core/error.h"
 
+#include <sstream>
+
 namespace xpmarl {
 namespace {
 
@@ -10,6 +12,17 @@ std::string joinLines(const std::vector<std::string>& lines) {
 }
 
 }  // namespace
+
+std::string oneLine(const std::string& text) {
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t a = line.find_first_not_of(" \t\r");
+    if (a == std::string::npos) continue;
+    out += (out.empty() ? "" : "; ") + line.substr(a, line.find_last_not_of(" \t\r") - a + 1);
+  }
+  return out;
+}
 
 ConfigError::ConfigError(std::vector<std::string> p) : Error(joinLines(p)), problems(std::move(p)) {}
 

@@ -18,4 +18,8 @@ struct ConfigError : Error {
   std::vector<std::string> problems;  // one line each
 };
 
+// text as one line: its lines trimmed and joined with "; ", empty ones dropped (SUMO and other libraries
+// report in several lines; every message of ours is one).
+std::string oneLine(const std::string& text);
+
 }  // namespace xpmarl

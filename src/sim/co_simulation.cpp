@@ -103,7 +103,13 @@ StepOutcome CoSimulation::step(const std::vector<CavCommand>& commands) {
       throw Error("agent " + std::to_string(i) + ": " + e.what());
     }
   }
-  for (Agent& a : agents_) place(a);
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    try {
+      place(agents_[i]);
+    } catch (const Error& e) {
+      throw Error("agent " + std::to_string(i) + ": " + e.what());
+    }
+  }
   sumo_->step();
 
   StepOutcome out;

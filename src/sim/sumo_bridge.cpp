@@ -84,24 +84,13 @@ class StderrCapture {
   int saved_ = -1;
 };
 
-std::string oneLine(const std::string& text) {
-  std::string out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::size_t a = line.find_first_not_of(" \t\r");
-    if (a == std::string::npos) continue;
-    out += (out.empty() ? "" : "; ") + line.substr(a, line.find_last_not_of(" \t\r") - a + 1);
-  }
-  return out;
-}
-
 }  // namespace
 
 std::unique_ptr<SumoBridge> SumoBridge::open(const SumoConnectionDef& def) {
   if (!(def.step_length > 0)) throw SumoError("SUMO step length must be positive");
   switch (def.mode) {
     case SumoConnectionDef::Mode::Remote:
-      return connectLibtraci(def.host, def.port);
+      return connectLibtraci(def.host, def.port, def.client_order);
     case SumoConnectionDef::Mode::Gui: {
       const char* display = std::getenv("DISPLAY");
       const char* wayland = std::getenv("WAYLAND_DISPLAY");

@@ -25,6 +25,7 @@ struct SumoConnectionDef {
   Mode mode = Mode::Embedded;
   std::string host = "127.0.0.1";  // Remote: a SUMO server started with --remote-port
   int port = 0;                    // Remote: its port; Gui: 0 picks a free one
+  int client_order = 0;            // Remote: > 0 sets our execution order among the server's clients
   std::string net_file;            // Embedded / Gui
   std::vector<std::string> route_files;
   std::vector<std::string> additional_files;

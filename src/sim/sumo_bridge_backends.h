@@ -13,6 +13,6 @@ std::unique_ptr<SumoBridge> openLibsumo(const std::vector<std::string>& args);
 // Starts `args[0]` (sumo or sumo-gui) as a TraCI server and connects to it.
 std::unique_ptr<SumoBridge> startLibtraci(const std::vector<std::string>& args, int port);
 // Connects to a SUMO server that is already running.
-std::unique_ptr<SumoBridge> connectLibtraci(const std::string& host, int port);
+std::unique_ptr<SumoBridge> connectLibtraci(const std::string& host, int port, int client_order);
 
 }  // namespace xpmarl

@@ -168,14 +168,19 @@ class XPMARL_BRIDGE_CLASS final : public SumoBridge {
   template <class F>
   auto guard(const char* call, const std::string& object, F&& f) -> decltype(f()) {
     if (!open_) throw SumoError(std::string("SUMO ") + call + ": the simulation is closed");
+    const auto named = [&] { return std::string("SUMO ") + call + (object.empty() ? "" : " '" + object + "'") + ": "; };
     try {
       return f();
     } catch (const libsumo::TraCIException& e) {
-      throw SumoError(std::string("SUMO ") + call + (object.empty() ? "" : " '" + object + "'") + ": " + e.what());
+      throw SumoError(named() + e.what());
     } catch (const libsumo::FatalTraCIError& e) {
       open_ = false;
       onClosed();
       throw SumoError(std::string("SUMO connection lost in ") + call + ": " + e.what());
+    } catch (const std::exception& e) {
+      // SUMO's own errors (ProcessError: a vehicle it cannot insert as its route file says, a failed internal
+      // check) pass through libsumo as plain exceptions.
+      throw SumoError(named() + e.what());
     }
   }
   void onClosed();

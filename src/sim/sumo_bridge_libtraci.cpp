@@ -31,13 +31,19 @@ std::unique_ptr<SumoBridge> startLibtraci(const std::vector<std::string>& args, 
   return bridge;
 }
 
-std::unique_ptr<SumoBridge> connectLibtraci(const std::string& host, int port) {
+std::unique_ptr<SumoBridge> connectLibtraci(const std::string& host, int port, int client_order) {
   // A server that goes away must surface as an error on the next call, not kill the process with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
+  const std::string where = host + ":" + std::to_string(port);
   try {
     sumo_api::Simulation::init(port, kConnectRetries, host);
   } catch (const std::exception& e) {
-    throw SumoError("could not connect to SUMO at " + host + ":" + std::to_string(port) + ": " + e.what());
+    throw SumoError("could not connect to SUMO at " + where + ": " + e.what());
+  }
+  try {
+    if (client_order > 0) sumo_api::Simulation::setOrder(client_order);
+  } catch (const std::exception& e) {
+    throw SumoError("SUMO at " + where + " refused execution order " + std::to_string(client_order) + ": " + e.what());
   }
   auto bridge = std::make_unique<LibtraciBridge>();
   bridge->markOpen();
