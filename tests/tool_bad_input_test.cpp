@@ -1,5 +1,5 @@
 // Bad input for the newer programs and scripts (issue 19): xpmarl-generate, xpmarl-seed-stats,
-// training/import_sigmarl.py, training/plot_learning_curves.py, evaluation/plot_eval.py, plot_density.py,
+// training/import_sigmarl.py, training/export_reftrain_policy.py, training/plot_learning_curves.py, evaluation/plot_eval.py, plot_density.py,
 // compare_events.py and xpmarl-eval --scenario on a generated folder. Each case: exit code 2, one line on
 // stderr that starts with the program's prefix, and no output left behind.
 #include <gtest/gtest.h>
@@ -143,6 +143,18 @@ TEST_F(ToolBadInput, ImportSigmarl) {
              {"--folder garbage_pth --model m9 --out p.pt", "p.pt", "invalid choice: 'm9'"},
              {"--folder garbage_pth --model m2 --checkpoint latest --out p.pt", "p.pt", "invalid choice: 'latest'"},
              {"--folder garbage_pth --model m2", "", "--out"}});
+}
+
+TEST_F(ToolBadInput, ExportReftrainPolicy) {
+  write("notckpt.pkl", "(dp0\nVx\np1\nI1\ns.");  // pickle protocol 0 of {"x": 1}
+  write("badactor.pkl", "(dp0\nVstate\np1\n(dp2\nVpolicy\np3\n(dp4\nVa\np5\nI1\nssViteration\np6\nI3\nss.");
+  expectAll(kPython + " " + kSource + "/training/export_reftrain_policy.py", "export_reftrain_policy: error: ",
+            {{"--checkpoint missing.pkl --out-folder f", "f", "No such file"},
+             {"--checkpoint garbage.txt --out-folder f", "f", "not a pickle"},
+             {"--checkpoint notckpt.pkl --out-folder f", "f", "not a run_train.py checkpoint"},
+             {"--checkpoint badactor.pkl --out-folder f", "f", "state.policy is not the port's actor"},
+             {"--checkpoint notckpt.pkl", "", "--out-folder"},
+             {"--checkpoint notckpt.pkl --out-folder f --frobnicate", "f", "unrecognized arguments"}});
 }
 
 TEST_F(ToolBadInput, XpmarlGenerate) {
