@@ -49,6 +49,7 @@ const std::map<std::string, OptionSetter>& envOptions() {
        [](ParallelEnvDef& d, const py::handle& v) { d.run.time_to_teleport = v.cast<double>(); }},
       {"sumo_port", [](ParallelEnvDef& d, const py::handle& v) { d.run.sumo_port = v.cast<int>(); }},
       {"sumo_host", [](ParallelEnvDef& d, const py::handle& v) { d.run.sumo_host = v.cast<std::string>(); }},
+      {"sumo_order", [](ParallelEnvDef& d, const py::handle& v) { d.run.sumo_order = v.cast<int>(); }},
       {"render_mode",
        [](ParallelEnvDef& d, const py::handle& v) { d.render_mode = v.is_none() ? "" : v.cast<std::string>(); }},
   };
@@ -266,7 +267,7 @@ PYBIND11_MODULE(xpmarl_sumo, m) {
         "run on net/routes, as xpmarl-sumo without --scenario); model the observation layout (m1..m5, rule). "
         "Options as xpmarl-sumo's: agents, steps, background, net, routes, additional, fcd_output, sumo_log, "
         "rules ('training'|'testing'), stale_respawn_observation, vmas_drag, cav_type, time_to_teleport, "
-        "sumo_port, sumo_host, render_mode (None|'human')");
+        "sumo_port, sumo_host, sumo_order, render_mode (None|'human')");
 
   m.def("rank_by_priority", &rankByPriority, py::arg("scores"),
         "Priority scores -> rank: agent indices, highest score first; ties to the lower index");
