@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "geometry/intersection.h"
 #include "rule_based_controller.h"
@@ -94,6 +95,25 @@ TEST(CoSimulation, PlacesTheCavExactlyWhereTheDynamicsPutIt) {
     for (const PathLaneSpan& s : p.spans) on_path |= sim.map().lanes()[s.lane].id == v.lane_id;
     EXPECT_TRUE(on_path) << "step " << t << " lane '" << v.lane_id << "'";
   }
+}
+
+// SUMO keeps every route added over TraCI until it closes: re-spawning a CAV again and again must reuse the
+// route of its path and first edge, or a long run's memory grows with every re-spawn (issue 19 soak).
+TEST(CoSimulation, RespawnsReuseTheirSumoRouteInsteadOfAddingOneEach) {
+  CoSimulation sim(cpmDef({"cpm_loops.rou.xml"}));
+  const int path = sim.pathIndex("path_1");
+  const ReferencePath& p = sim.paths()[path];
+  const Vec2 start = p.center_world.points()[10];
+  const Vec2 d = p.center_world.points()[11] - start;
+  const std::size_t routes_before = sim.sumo().routeIds().size();
+  std::vector<std::string> ids;
+  for (int k = 0; k < 20; ++k) {
+    sim.spawnAgent(0, path, spawnState(start, std::atan2(d.y(), d.x()), 0.5));
+    ids.push_back(sim.agentSumoId(0));
+    sim.step({CavCommand{0.5, 0.0}});
+  }
+  EXPECT_EQ(std::set<std::string>(ids.begin(), ids.end()).size(), 20u) << "every re-spawn is a new SUMO vehicle";
+  EXPECT_EQ(sim.sumo().routeIds().size(), routes_before + 1) << "one route for path_1 from the spawn edge";
 }
 
 TEST(CoSimulation, SumoDrivenVehicleBrakesBehindASlowCav) {

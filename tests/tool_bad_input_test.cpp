@@ -157,6 +157,17 @@ TEST_F(ToolBadInput, ExportReftrainPolicy) {
              {"--checkpoint notckpt.pkl --out-folder f --frobnicate", "f", "unrecognized arguments"}});
 }
 
+TEST_F(ToolBadInput, Soak) {
+  expectAll(kPython + " " + kSource + "/evaluation/soak.py", "soak: error: ",
+            {{"--out s.json", "s.json", "no job given"},
+             {"--out s.json --interval 0 -- true", "s.json", "--interval 0.0: must lie in"},
+             {"--out /proc/none/s.json -- true", "", "/proc/none"},
+             {"--out s.json -- ./no-such-program", "s.json", "cannot start ./no-such-program"},
+             {"--out s.json -- false", "s.json", "false exited 1"},
+             {"--out s.json -- true", "s.json", "fewer than 3 progress lines"},
+             {"--out s.json --frobnicate -- true", "s.json", "unrecognized arguments"}});
+}
+
 TEST_F(ToolBadInput, XpmarlGenerate) {
   expectAll(kBinary + "/xpmarl-generate", "xpmarl-generate: error: ",
             {{"--type hexagon --out g", "g", "invalid choice"},

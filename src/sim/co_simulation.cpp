@@ -64,8 +64,10 @@ void CoSimulation::insertVehicle(int agent, int first_edge) {
   a.sumo_id = "cav" + std::to_string(agent) + "." + std::to_string(a.generation++);
   a.route_first = first_edge;
   a.placed_on_last_edge = false;
-  const std::string route = "route_" + a.sumo_id;
-  sumo_->addRoute(route, routeFrom(paths_[a.path], a.route_first));
+  // One SUMO route per (path, first edge), added once: SUMO keeps every route added over TraCI for the whole
+  // run, so a route per vehicle generation would grow its memory with every re-spawn and lap.
+  const std::string route = "xpmarl_cav_route." + std::to_string(a.path) + "." + std::to_string(first_edge);
+  if (cav_routes_added_.insert(route).second) sumo_->addRoute(route, routeFrom(paths_[a.path], a.route_first));
   sumo_->addVehicle(a.sumo_id, route, def_.cav_type, "0", 0.0);
   sumo_->detachFromSumoControl(a.sumo_id);
 }

@@ -11,6 +11,7 @@
 // on every re-spawn and every lap; "cav<i>." always names agent i.
 #include <memory>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,7 @@ class CoSimulation {
   std::vector<ReferencePath> paths_;
   std::vector<IndexedPolyline> path_centers_;  // paths_[k].center_world, for placing CAVs every step
   std::vector<std::string> route_ids_;
+  std::set<std::string> cav_routes_added_;  // the CAV routes SUMO holds (one per path and first edge)
   std::vector<Agent> agents_;
   std::vector<BackgroundVehicle> background_;
   std::vector<std::string> background_ids_;
