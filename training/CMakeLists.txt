@@ -2,7 +2,7 @@
 # rl library); the loop, config and CLI are torch-free.
 add_library(xpmarl_training STATIC
   train_config.cpp scenario_mixture.cpp scenario_pool.cpp fragment_collector.cpp mappo_trainer.cpp train_run.cpp
-  rollout_protocol.cpp rollout_auth.cpp rollout_server.cpp rollout_worker.cpp)
+  rollout_protocol.cpp rollout_auth.cpp rollout_server.cpp rollout_socket.cpp rollout_worker.cpp)
 target_include_directories(xpmarl_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(OpenSSL REQUIRED)  # Debian libssl-dev: HMAC-SHA256 and random nonces of the rollout handshake
 target_link_libraries(xpmarl_training PUBLIC xpmarl xpmarl_rl PRIVATE OpenSSL::Crypto)

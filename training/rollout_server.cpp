@@ -25,6 +25,7 @@
 #include "rl/torch_policy.h"
 #include "rollout_auth.h"
 #include "rollout_protocol.h"
+#include "rollout_socket.h"
 
 namespace xpmarl {
 namespace {
@@ -88,7 +89,13 @@ struct RolloutServer::Impl {
         return;
       }
       closeOnExec(s.native_handle());
-      s.set_option(tcp::no_delay(true));
+      try {
+        tuneRolloutSocket(s.native_handle());
+      } catch (const Error& e) {
+        say(e.what());
+        startAccept();
+        return;
+      }
       auto c = std::make_shared<Connection>(std::move(s));
       boost::system::error_code e2;
       const auto ep = c->socket.remote_endpoint(e2);

@@ -17,6 +17,7 @@
 #include "rl/torch_policy.h"
 #include "rollout_auth.h"
 #include "rollout_protocol.h"
+#include "rollout_socket.h"
 
 namespace xpmarl {
 namespace {
@@ -57,7 +58,7 @@ bool serve(const std::string& host, const std::string& port, const std::string& 
     if (std::chrono::steady_clock::now() > deadline) throw Error("cannot connect to " + learner + ": " + ec.message());
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
-  socket.set_option(tcp::no_delay(true));
+  tuneRolloutSocket(socket.native_handle());
   std::optional<TrainConfig> config;
   std::unique_ptr<FragmentCollector> collector;
   std::optional<PolicySet> policy;
