@@ -132,6 +132,20 @@ TEST_F(ToolBadInput, PlotLearningCurves) {
              {"--out c.png --table /proc/t.md M1=" + train, "c.png", "--table '/proc/t.md'"}});
 }
 
+TEST_F(ToolBadInput, CompareTrainerStats) {
+  const std::string ours = kSource + "/models/seeds/m1_s0_train.csv";
+  const std::string port = kSource + "/docs/results/reference_seeds/m1_s1.csv";
+  expectAll(kPython + " " + kSource + "/training/compare_trainer_stats.py", "compare_trainer_stats: error: ",
+            {{"--out t.md --ours M1=missing.csv", "t.md", "No such file"},
+             {"--out t.md --ours M1=badtrain.csv", "t.md", "not an xpmarl-train train.csv"},
+             {"--out t.md --port M1=" + ours, "t.md", "not a train.csv of the reference's training port"},
+             {"--out t.md --ours M1=nonnumeric.csv", "t.md", "not an xpmarl-train train.csv"},
+             {"--out t.md --ours M1=" + ours + " --windows 5-2", "t.md", "--windows: '5-2'"},
+             {"--out t.md --ours M1=" + ours + " --entropy-coef -1", "t.md", "--entropy-coef -1.0"},
+             {"--out t.md", "t.md", "no runs given"},
+             {"--out /proc/t.md --port M1=" + port, "", "--out '/proc/t.md'"}});
+}
+
 TEST_F(ToolBadInput, ImportSigmarl) {
   fs::create_directories(dir_ / "garbage_pth");
   write("garbage_pth/reward1.00_policy.pth", "not a torch file\n");
