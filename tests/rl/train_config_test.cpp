@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -63,6 +64,21 @@ TEST(TrainConfig, ResolvedConfigRoundTrips) {
   EXPECT_EQ(d.variant(), ModelVariant::M5);
   EXPECT_EQ(d.ppo.epochs, 0);
   EXPECT_EQ(d.initial_policy, "p.pt");
+}
+
+TEST(TrainConfig, EveryShippedConfigLoads) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(XPMARL_SOURCE_DIR "/training/configs")) {
+    if (entry.path().extension() != ".json") continue;
+    ++n;
+    try {
+      const TrainConfig c = loadTrainConfig(entry.path().string());
+      EXPECT_FALSE(c.scenarios.empty()) << entry.path();
+    } catch (const Error& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GE(n, 10) << "training/configs holds the shipped configs";
 }
 
 TEST(TrainConfig, EveryProblemIsReportedAtOnceNamingTheKey) {
