@@ -71,6 +71,8 @@ def read_run(path, port, entropy_coef):
             values = [float(r[column]) for r in rows]
         except (TypeError, ValueError):
             fail(f"'{path}': column {column} holds a value that is not a number")
+        if not port and key.startswith("p_") and not any(values):
+            continue  # our log has zeros for a stage the model lacks (M2-M4's priority actor)
         if not port and column in ENTROPY_TERMS:
             values = [-v / entropy_coef for v in values]
         out[key] = values
