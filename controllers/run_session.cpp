@@ -12,6 +12,7 @@
 #include "io/paths.h"
 #include "io/progress.h"
 #include "live_view.h"
+#include "run_values.h"
 
 namespace xpmarl {
 namespace {
@@ -202,37 +203,26 @@ std::string backgroundShortfall(const RunResult& r) {
 }
 
 nlohmann::json toJson(const RunResult& r) {
-  const RunConfig& config = r.config;
-  const RunMetricsSummary& m = r.metrics;
-  return nlohmann::json{{"steps", m.steps},
-                        {"agents", config.agents},
-                        {"controller", r.controller},
-                        {"learned_policy", r.learned_policy},
-                        {"collision_rate_agent_agent", m.collision_rate_agent_agent},
-                        {"collision_rate_agent_lane", m.collision_rate_agent_lane},
-                        {"collision_rate_agent_vehicle", m.collision_rate_agent_vehicle},
-                        {"collision_rate_total", m.collision_rate_total},
-                        {"relative_average_speed", m.relative_average_speed},
-                        {"centerline_deviation", m.centerline_deviation},
-                        {"centerline_deviation_reference", m.centerline_deviation_reference},
-                        {"mean_speed", m.mean_speed},
-                        {"mean_centerline_distance", m.mean_centerline_distance},
-                        {"sumo_collisions", r.sumo_collisions},
-                        {"respawns", r.respawns},
-                        {"agent_vehicle_contacts", r.agent_vehicle_contacts},
-                        {"world_vehicles_mean", r.world_vehicles_mean},
-                        {"background_running_mean", r.background_running_mean},
-                        {"background_running_max", r.background_running_max},
-                        {"scenario", r.scenario},
-                        {"episodes", r.episodes + 1},
-                        {"mean_reward_per_agent_step", m.steps > 0 ? r.reward_sum / (double(m.steps) * config.agents) : 0.0},
-                        {"sumo_version", r.sumo_version},
-                        {"seed", config.seed},
-                        {"wall_seconds", r.wall_seconds},
-                        {"complete", !r.failure},
-                        {"failure", r.failure ? nlohmann::json{{"step", r.failure->step}, {"message", r.failure->message}}
-                                              : nlohmann::json(nullptr)},
-                        {"config", toJson(config)}};
+  nlohmann::json j{{"agents", r.config.agents},
+                   {"controller", r.controller},
+                   {"learned_policy", r.learned_policy},
+                   {"agent_vehicle_contacts", r.agent_vehicle_contacts},
+                   {"world_vehicles_mean", r.world_vehicles_mean},
+                   {"background_running_mean", r.background_running_mean},
+                   {"background_running_max", r.background_running_max},
+                   {"scenario", r.scenario},
+                   {"sumo_version", r.sumo_version},
+                   {"seed", r.config.seed},
+                   {"wall_seconds", r.wall_seconds},
+                   {"complete", !r.failure},
+                   {"failure", r.failure ? nlohmann::json{{"step", r.failure->step}, {"message", r.failure->message}}
+                                         : nlohmann::json(nullptr)},
+                   {"config", toJson(r.config)}};
+  for (const RunValueDef& d : runValueDefs()) {
+    const double v = d.of(r);
+    j[d.key] = d.integer ? nlohmann::json(static_cast<std::int64_t>(v)) : nlohmann::json(v);
+  }
+  return j;
 }
 
 }  // namespace xpmarl

@@ -3,12 +3,20 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
+#include "io/atomic_file.h"
+#include "run_values.h"
 
 namespace xpmarl {
 namespace {
+
+namespace fs = std::filesystem;
 
 // Debian's interpreter, the one python3-matplotlib is installed for (not whatever python3 is first on PATH).
 constexpr const char* kPython = "/usr/bin/python3";
@@ -50,14 +58,23 @@ int runPlotScript(const std::vector<std::string>& args, std::string& message) {
 }  // namespace
 
 std::string figuresProblem(const std::string& reference_medians) {
-  std::vector<std::string> args{"--check"};
+  // The script checks the reference medians against the metric table: a medians file with the table and no models.
+  std::string scratch = (fs::temp_directory_path() / "xpmarl-eval-table-XXXXXX").string();
+  const int fd = ::mkstemp(scratch.data());
+  if (fd < 0) throw Error("cannot create a temporary file '" + scratch + "'");
+  ::close(fd);
+  writeFileAtomically(scratch, nlohmann::json{{"metrics", runValueDefsJson()}, {"models", nlohmann::json::array()}}.dump());
+  std::vector<std::string> args{"--check", "--medians", scratch};
   if (!reference_medians.empty()) args.insert(args.end(), {"--reference-medians", reference_medians});
   std::string message;
-  return runPlotScript(args, message) == 0 ? "" : message;
+  const int status = runPlotScript(args, message);
+  fs::remove(scratch);
+  return status == 0 ? "" : message;
 }
 
-void drawFigures(const std::string& runs_csv, const std::string& dir, const std::string& reference_medians) {
-  std::vector<std::string> args{"--runs", runs_csv, "--out", dir};
+void drawFigures(const std::string& runs_csv, const std::string& report_json, const std::string& dir,
+                 const std::string& reference_medians) {
+  std::vector<std::string> args{"--runs", runs_csv, "--medians", report_json, "--out", dir};
   if (!reference_medians.empty()) args.insert(args.end(), {"--reference-medians", reference_medians});
   std::string message;
   if (runPlotScript(args, message) != 0) throw Error("--figures: " + message);

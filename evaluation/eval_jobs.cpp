@@ -86,15 +86,15 @@ std::string programPath() {
 
 }  // namespace
 
-std::vector<std::vector<nlohmann::json>> runEvaluation(const EvalProtocol& p, const EvalRunner& runner, int jobs,
-                                                       std::ostream* progress) {
+std::vector<std::vector<EvalRun>> runEvaluation(const EvalProtocol& p, const EvalRunner& runner, int jobs,
+                                                std::ostream* progress) {
   const int total = static_cast<int>(p.models.size()) * p.runs;
   ProgressDef def;
   def.what = "runs";
   def.total = total;
   def.rate_unit = "steps";
   def.rate_per_item = stepsPerRun(p);
-  std::vector<std::vector<nlohmann::json>> results(p.models.size());
+  std::vector<std::vector<EvalRun>> results(p.models.size());
   jobs = std::max(1, std::min(jobs, total));
   if (jobs == 1) {
     ProgressLine line(progress, def);
@@ -140,7 +140,14 @@ std::vector<std::vector<nlohmann::json>> runEvaluation(const EvalProtocol& p, co
     if (left > 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   for (std::size_t m = 0; m < p.models.size(); ++m)
-    for (int seed = 0; seed < p.runs; ++seed) results[m].push_back(readJson(dir.path + "/" + runFileName(m, seed)));
+    for (int seed = 0; seed < p.runs; ++seed) {
+      const std::string path = dir.path + "/" + runFileName(m, seed);
+      try {
+        results[m].push_back(evalRunFromJson(readJson(path)));
+      } catch (const Error& e) {
+        throw Error("'" + path + "': " + e.what());
+      }
+    }
   line.finish(total);
   return results;
 }
@@ -155,8 +162,8 @@ int runEvaluationWorker(const std::string& spec_path) {
   for (std::size_t m = 0; m < p.models.size(); ++m)
     for (int seed = 0; seed < p.runs; ++seed, ++index) {
       if (index % workers != worker) continue;
-      const nlohmann::json r = runner.run(static_cast<int>(m), static_cast<std::uint64_t>(seed));
-      writeFileAtomically(dir + "/" + runFileName(m, seed), r.dump());
+      const EvalRun r = runner.run(static_cast<int>(m), static_cast<std::uint64_t>(seed));
+      writeFileAtomically(dir + "/" + runFileName(m, seed), toJson(r).dump());
     }
   return 0;
 }

@@ -176,13 +176,20 @@ int evaluate(int argc, char** argv) {
   if (!runs_output.empty()) xpmarl::writeFileAtomically(runs_output, xpmarl::evalRunsCsv(report));
   if (!figures.empty()) {
     fs::create_directories(figures);
-    std::string csv = runs_output;
-    if (csv.empty()) {  // the script reads the CSV: a scratch copy beside the figures, removed after
+    // The script reads the CSV and the report: scratch copies beside the figures where they were not asked for,
+    // removed after.
+    std::string csv = runs_output, json = metrics_output;
+    if (csv.empty()) {
       csv = (fs::path(figures) / ".runs.csv").string();
       xpmarl::writeFileAtomically(csv, xpmarl::evalRunsCsv(report));
     }
-    xpmarl::drawFigures(csv, figures, reference_medians);
+    if (json.empty()) {
+      json = (fs::path(figures) / ".report.json").string();
+      xpmarl::writeFileAtomically(json, report.dump());
+    }
+    xpmarl::drawFigures(csv, json, figures, reference_medians);
     if (runs_output.empty()) fs::remove(csv);
+    if (metrics_output.empty()) fs::remove(json);
   }
   if (!quiet) {
     const int processes = std::min(jobs, static_cast<int>(protocol.models.size()) * protocol.runs);

@@ -10,34 +10,12 @@
 #include "io/paths.h"
 #include "learned_controllers.h"
 #include "run_session.h"
+#include "run_values.h"
+#include "seed_statistics.h"
 #include "xp/model_variant.h"
 
 namespace xpmarl {
 namespace {
-
-// The metrics with a median and mean in the report (the first six as before, then the reference's CD).
-const std::vector<std::string>& statKeys() {
-  static const std::vector<std::string> keys{"collision_rate_agent_agent", "collision_rate_agent_lane",
-                                             "collision_rate_total",       "relative_average_speed",
-                                             "centerline_deviation",       "collision_rate_agent_vehicle",
-                                             "centerline_deviation_reference"};
-  return keys;
-}
-
-// SPEC §6.2: drop the single max and min, then the median of the rest.
-struct Stat {
-  double median = 0, mean = 0;
-};
-Stat trimmed(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  if (v.size() > 2) v = std::vector<double>(v.begin() + 1, v.end() - 1);
-  Stat s;
-  if (v.empty()) return s;
-  const std::size_t n = v.size();
-  s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  for (double x : v) s.mean += x / static_cast<double>(n);
-  return s;
-}
 
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -46,12 +24,18 @@ std::string csvField(const std::string& s) {
   return out + "\"";
 }
 
-// Integers as integers, other numbers with 17 significant digits (they read back to the same double).
-std::string csvNumber(const nlohmann::json& v) {
-  if (v.is_number_integer()) return v.dump();
+// Counts as integers, other values with 17 significant digits (they read back to the same double).
+std::string csvNumber(const RunValueDef& def, double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
+  if (def.integer)
+    std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(v));
+  else
+    std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+nlohmann::json jsonValue(const RunValueDef& def, double v) {
+  return def.integer ? nlohmann::json(static_cast<std::int64_t>(v)) : nlohmann::json(v);
 }
 
 }  // namespace
@@ -89,22 +73,32 @@ EvalProtocol evalProtocolFromJson(const nlohmann::json& j) {
   }
 }
 
-const std::vector<std::string>& runValueKeys() {
-  static const std::vector<std::string> keys{"steps",
-                                             "collision_rate_agent_agent",
-                                             "collision_rate_agent_lane",
-                                             "collision_rate_total",
-                                             "collision_rate_agent_vehicle",
-                                             "relative_average_speed",
-                                             "centerline_deviation",
-                                             "centerline_deviation_reference",
-                                             "mean_speed",
-                                             "mean_centerline_distance",
-                                             "sumo_collisions",
-                                             "respawns",
-                                             "episodes",
-                                             "mean_reward_per_agent_step"};
-  return keys;
+EvalRun evalRunOf(const RunResult& result) {
+  return {result.controller, result.learned_policy, result.failure, runValuesOf(result)};
+}
+
+nlohmann::json toJson(const EvalRun& run) {
+  nlohmann::json values;
+  for (std::size_t k = 0; k < runValueDefs().size(); ++k) values[runValueDefs()[k].key] = run.values.at(k);
+  return {{"controller", run.controller},
+          {"learned_policy", run.learned_policy},
+          {"failure", run.failure ? nlohmann::json{{"step", run.failure->step}, {"message", run.failure->message}}
+                                  : nlohmann::json(nullptr)},
+          {"values", values}};
+}
+
+EvalRun evalRunFromJson(const nlohmann::json& j) {
+  try {
+    EvalRun run;
+    run.controller = j.at("controller").get<std::string>();
+    run.learned_policy = j.at("learned_policy").get<bool>();
+    if (!j.at("failure").is_null())
+      run.failure = RunFailure{j.at("failure").at("step").get<int>(), j.at("failure").at("message").get<std::string>()};
+    for (const RunValueDef& d : runValueDefs()) run.values.push_back(j.at("values").at(d.key).get<double>());
+    return run;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("evaluation run: ") + e.what());
+  }
 }
 
 RunConfig runConfigFor(const EvalProtocol& p, const EvalModel& m, std::uint64_t seed) {
@@ -148,18 +142,19 @@ EvalRunner::EvalRunner(const EvalProtocol& protocol) : protocol_(protocol) {
 
 EvalRunner::~EvalRunner() = default;
 
-nlohmann::json EvalRunner::run(int model, std::uint64_t seed) const {
+EvalRun EvalRunner::run(int model, std::uint64_t seed) const {
   const EvalModel& m = protocol_.models.at(static_cast<std::size_t>(model));
   const RunConfig c = runConfigFor(protocol_, m, seed);
   const auto controller = makeController(controllerSpec(c), policies_[static_cast<std::size_t>(model)]);
   try {
-    return toJson(runSession(c, *controller, nullptr));
+    return evalRunOf(runSession(c, *controller, nullptr));
   } catch (const RunFailed& failed) {
-    return toJson(failed.partial);  // "complete": false; the report lists it and leaves it out of the statistics
+    return evalRunOf(failed.partial);  // the report lists it and leaves it out of the statistics
   }
 }
 
-nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<nlohmann::json>>& results) {
+nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<EvalRun>>& results) {
+  const std::vector<RunValueDef>& defs = runValueDefs();
   nlohmann::json report{{"scenario", p.scenario},
                         {"runs", p.runs},
                         {"agents", p.agents},
@@ -168,38 +163,40 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
                         {"stale_respawn_observation", p.stale_respawn_observation},
                         {"zero_slots", p.zero_slots},
                         {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
+                        {"metrics", runValueDefsJson()},
                         {"models", nlohmann::json::array()}};
   std::size_t failed_total = 0;
   for (std::size_t mi = 0; mi < p.models.size(); ++mi) {
-    const std::vector<nlohmann::json>& runs = results.at(mi);
+    const std::vector<EvalRun>& runs = results.at(mi);
     if (runs.empty()) throw Error("evaluation: no runs of model " + p.models[mi].label);
     nlohmann::json per_run = nlohmann::json::array(), failed = nlohmann::json::array();
-    std::vector<std::vector<double>> values(statKeys().size());
+    std::vector<std::vector<double>> values(defs.size());
     for (std::size_t seed = 0; seed < runs.size(); ++seed) {
-      const nlohmann::json& r = runs[seed];
-      if (!r.at("complete").get<bool>()) {
-        const nlohmann::json& f = r.at("failure");
-        failed.push_back({{"seed", seed}, {"step", f.at("step")}, {"message", f.at("message")}});
+      const EvalRun& r = runs[seed];
+      if (r.failure) {
+        failed.push_back({{"seed", seed}, {"step", r.failure->step}, {"message", r.failure->message}});
         continue;
       }
       nlohmann::json row{{"seed", seed}};
-      for (const std::string& k : runValueKeys()) row[k] = r.at(k);
+      for (std::size_t k = 0; k < defs.size(); ++k) {
+        row[defs[k].key] = jsonValue(defs[k], r.values.at(k));
+        values[k].push_back(r.values[k]);
+      }
       per_run.push_back(row);
-      for (std::size_t k = 0; k < statKeys().size(); ++k) values[k].push_back(r.at(statKeys()[k]).get<double>());
     }
     nlohmann::json entry{{"model", p.models[mi].label},
                          {"slots_zeroed", p.zero_slots && controllerHasActionSlots(p.models[mi].controller)},
-                         {"controller", runs.front().at("controller")},
-                         {"learned_policy", runs.front().at("learned_policy")},
+                         {"controller", runs.front().controller},
+                         {"learned_policy", runs.front().learned_policy},
                          {"runs", per_run},
                          {"failed_runs", failed}};
-    for (std::size_t k = 0; k < statKeys().size(); ++k) {
+    for (std::size_t k = 0; k < defs.size(); ++k) {
+      if (!defs[k].statistic) continue;
       if (values[k].empty()) {  // every run failed: there is nothing to take a median of
-        entry[statKeys()[k]] = {{"median", nullptr}, {"mean", nullptr}};
+        entry[defs[k].key] = {{"median", nullptr}, {"mean", nullptr}};
         continue;
       }
-      const Stat s = trimmed(values[k]);
-      entry[statKeys()[k]] = {{"median", s.median}, {"mean", s.mean}};
+      entry[defs[k].key] = {{"median", trimmedMedian(values[k])}, {"mean", trimmedMean(values[k])}};
     }
     failed_total += failed.size();
     report["models"].push_back(entry);
@@ -209,26 +206,25 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<n
 }
 
 std::string evalMarkdown(const nlohmann::json& report) {
-  std::string md =
-      "| model | CR A-A (%) | CR A-L (%) | CR total (%) | CR A-V (%) | rel. avg. speed (%) | CD (%) "
-      "| CD, reference's definition (%) | learned |\n"
-      "|---|---|---|---|---|---|---|---|---|\n";
+  std::string head = "| model |", rule = "|---|";
+  for (const RunValueDef& d : runValueDefs())
+    if (d.heading) {
+      head += std::string(" ") + d.heading + " |";
+      rule += "---|";
+    }
+  std::string md = head + " learned |\n" + rule + "---|\n";
   std::string failures;
   for (const auto& e : report.at("models")) {
-    auto median = [&](const char* key, const char* format) {
-      const nlohmann::json& v = e.at(key).at("median");
-      if (v.is_null()) return std::string("n/a");
-      char buf[40];
-      std::snprintf(buf, sizeof buf, format, v.get<double>());
-      return std::string(buf);
-    };
     const std::string model = e.at("model").get<std::string>();
-    const std::string label = model + (e.value("slots_zeroed", false) ? " (action slots held at 0)" : "");
-    md += "| " + label + " | " + median("collision_rate_agent_agent", "%.3f") + " | " +
-          median("collision_rate_agent_lane", "%.3f") + " | " + median("collision_rate_total", "%.3f") + " | " +
-          median("collision_rate_agent_vehicle", "%.3f") + " | " + median("relative_average_speed", "%.2f") + " | " +
-          median("centerline_deviation", "%.2f") + " | " + median("centerline_deviation_reference", "%.2f") + " | " +
-          (e.at("learned_policy").get<bool>() ? "yes" : "no") + " |\n";
+    md += "| " + model + (e.value("slots_zeroed", false) ? " (action slots held at 0)" : "") + " |";
+    for (const RunValueDef& d : runValueDefs()) {
+      if (!d.heading) continue;
+      const nlohmann::json& v = e.at(d.key).at("median");
+      char buf[40] = "n/a";
+      if (!v.is_null()) std::snprintf(buf, sizeof buf, d.format, v.get<double>());
+      md += std::string(" ") + buf + " |";
+    }
+    md += std::string(" ") + (e.at("learned_policy").get<bool>() ? "yes" : "no") + " |\n";
     for (const auto& f : e.at("failed_runs"))
       failures += "- " + model + " seed " + f.at("seed").dump() + ": " + failedRunLine(f) + "\n";
   }
@@ -242,13 +238,13 @@ std::string failedRunLine(const nlohmann::json& f) {
 
 std::string evalRunsCsv(const nlohmann::json& report) {
   std::string csv = "model,seed";
-  for (const std::string& k : runValueKeys()) csv += "," + k;
+  for (const RunValueDef& d : runValueDefs()) csv += std::string(",") + d.key;
   csv += "\n";
   for (const auto& e : report.at("models")) {
     const std::string model = csvField(e.at("model").get<std::string>());
     for (const auto& r : e.at("runs")) {
       csv += model + "," + r.at("seed").dump();
-      for (const std::string& k : runValueKeys()) csv += "," + csvNumber(r.at(k));
+      for (const RunValueDef& d : runValueDefs()) csv += "," + csvNumber(d, r.at(d.key).get<double>());
       csv += "\n";
     }
   }

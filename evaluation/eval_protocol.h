@@ -6,6 +6,7 @@
 // model, seed and the protocol, so where it runs (which process, in which order) does not change it.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_config.h"
+#include "run_session.h"
 
 namespace xpmarl {
 
@@ -37,9 +39,18 @@ struct EvalProtocol {
 nlohmann::json toJson(const EvalProtocol& protocol);
 EvalProtocol evalProtocolFromJson(const nlohmann::json& j);  // throws Error for a malformed one
 
-// The values every run reports, in the CSV's column order after model and seed: "steps", the metrics
-// (collision rates, speeds, both centre-line deviations, ...) and the episode bookkeeping.
-const std::vector<std::string>& runValueKeys();
+// What a run gives the report: the run values of run_values.h, typed, and how the run ended. Small on
+// purpose: an evaluation keeps one per run until the report (1,000s of runs).
+struct EvalRun {
+  std::string controller;  // the controller's name, as the run reports it
+  bool learned_policy = false;
+  std::optional<RunFailure> failure;  // set: the run stopped there; its values are those of the steps before
+  std::vector<double> values;         // one per runValueDefs() entry, in that order
+};
+EvalRun evalRunOf(const RunResult& result);
+// How a worker process hands a run to the parent (eval_jobs.h): the values under their runValueDefs() keys.
+nlohmann::json toJson(const EvalRun& run);
+EvalRun evalRunFromJson(const nlohmann::json& j);  // throws Error for a malformed one
 
 // The configuration of run `seed` of a model.
 RunConfig runConfigFor(const EvalProtocol& protocol, const EvalModel& model, std::uint64_t seed);
@@ -51,27 +62,27 @@ class EvalRunner {
  public:
   explicit EvalRunner(const EvalProtocol& protocol);  // throws ConfigError listing every policy that fails
   ~EvalRunner();
-  // The run's metrics JSON (as xpmarl-sumo --metrics-output writes it); a run that failed part-way
-  // (run_session.h) gives its partial JSON with "complete": false and "failure": {"step", "message"}.
-  nlohmann::json run(int model, std::uint64_t seed) const;
+  // The run's values; a run that failed part-way (run_session.h) gives those of the steps before the failure,
+  // with the failure set.
+  EvalRun run(int model, std::uint64_t seed) const;
 
  private:
   EvalProtocol protocol_;
   std::vector<std::shared_ptr<PolicySet>> policies_;  // per model; null for rule and random networks
 };
 
-// The report of a finished evaluation. results[m][seed]: the run metrics JSON of model m's run `seed`.
+// The report of a finished evaluation. results[m][seed]: model m's run `seed`.
 // {"scenario", "runs", "agents", "background", "sample_actions", "stale_respawn_observation", "zero_slots", "protocol",
-//  "failed_runs" (how many in all),
-//  "models": [{"model", "controller", "learned_policy", "runs": [{"seed", runValueKeys()...}] (the complete runs),
-//              "failed_runs": [{"seed", "step", "message"}], <metric>: {"median", "mean"} (over the complete
-//              runs; null if none)}]}
-nlohmann::json evalReport(const EvalProtocol& protocol, const std::vector<std::vector<nlohmann::json>>& results);
+//  "failed_runs" (how many in all), "metrics": [{"key", "title", "statistic", "plotted"}] (runValueDefs()),
+//  "models": [{"model", "controller", "learned_policy", "runs": [{"seed", <every run value>}] (the complete runs),
+//              "failed_runs": [{"seed", "step", "message"}], <statistic>: {"median", "mean"} (trimmedMedian and
+//              trimmedMean over the complete runs; null if none)}]}
+nlohmann::json evalReport(const EvalProtocol& protocol, const std::vector<std::vector<EvalRun>>& results);
 // The medians as a Markdown table, one row per model, then a list of the failed runs if there are any.
 std::string evalMarkdown(const nlohmann::json& report);
 // "step N failed: <message>" for one entry of a model's "failed_runs".
 std::string failedRunLine(const nlohmann::json& failed_run);
-// One row per run: model, seed, runValueKeys().
+// One row per run: model, seed, every run value (runValueDefs() order).
 std::string evalRunsCsv(const nlohmann::json& report);
 
 }  // namespace xpmarl

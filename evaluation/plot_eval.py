@@ -1,35 +1,31 @@
 #!/usr/bin/python3
-"""The paper's evaluation figures from xpmarl-eval's per-run CSV (--runs-output): one violin per model for
-collision rate total, relative average speed and centre-line deviation (both definitions), the protocol's
-median (drop the max and min run, median of the rest) marked, and optionally reference medians as markers.
+"""The paper's evaluation figures from xpmarl-eval's per-run CSV (--runs-output): one violin per model for every
+metric the medians file marks "plotted" (collision rate total, relative average speed and both centre-line
+deviations), with the protocol's median (drop the max and min run, median of the rest) marked as the C++ side
+computed it, and optionally reference medians as markers.
 
-  plot_eval.py --runs runs.csv --out DIR [--reference-medians medians.json]
-  plot_eval.py --runs ours.csv --runs authors=authors.csv --group-seeds --out DIR [--reference-medians ...]
-  plot_eval.py --check [--reference-medians medians.json]    (exit 0 if the figures can be drawn)
+  plot_eval.py --runs runs.csv --medians report.json --out DIR [--reference-medians medians.json]
+  plot_eval.py --runs ours=ours.csv --medians ours=stats.json --group-seeds --out DIR [--reference-medians ...]
+  plot_eval.py --check --medians FILE [--reference-medians medians.json]    (exit 0 if the figures can be drawn)
 
-xpmarl-eval --figures DIR calls it. The reference medians file maps a model, by its --controller text (e.g.
-"m2:models/m2.pt") or its NAME ("m2"), to metric values in %, for example
+xpmarl-eval --figures DIR calls it. --medians is the file with the medians and the metric table ("metrics",
+controllers/run_values.h): xpmarl-eval's report (--metrics-output; its models by --controller text) or, with
+--group-seeds, xpmarl-seed-stats's JSON (its models by NAME; the marker is the median over seeds of each seed's
+protocol median). The reference medians file maps a model, by its --controller text (e.g. "m2:models/m2.pt") or
+its NAME ("m2"), to metric values in %, for example
   {"source": "XP-MARL paper, Fig. 4", "m2": {"collision_rate_total": 1.09}, "m1": {"collision_rate_total": 0.17}}
-("source" is an optional note). Writes DIR/<metric>.png for each metric.
+("source" is an optional note). Writes DIR/<metric>.png for each plotted metric.
 
---runs may be repeated; PREFIX=FILE puts "PREFIX " before that file's model labels. --group-seeds pools the
-entries NAME:POLICY of one NAME (the training seeds of a model) into one violin over all their runs; its
-marker is then the median over seeds of each seed's protocol median (docs/RESULTS.md, xpmarl-seed-stats).
+--runs and --medians may be repeated, in pairs with the same PREFIX=: PREFIX puts "PREFIX " before that file's
+model labels. --group-seeds pools the entries NAME:POLICY of one NAME (the training seeds of a model) into one
+violin over all their runs.
 """
 import argparse
 import csv
 import json
 import math
 import os
-import statistics
 import sys
-
-METRICS = [
-    ("collision_rate_total", "collision rate, total (%)"),
-    ("relative_average_speed", "relative average speed (%)"),
-    ("centerline_deviation", "centre-line deviation (%), d / 0.08 m"),
-    ("centerline_deviation_reference", "centre-line deviation (%), the reference's d / (0.45 m x 0.08 m)"),
-]
 
 
 def fail(message):
@@ -44,14 +40,31 @@ class OneLineParser(argparse.ArgumentParser):
         fail(message + " (see --help)")
 
 
-def protocol_median(values):
-    values = sorted(values)
-    if len(values) > 2:
-        values = values[1:-1]
-    return statistics.median(values)
+def split_prefix(spec):
+    return spec.split("=", 1) if "=" in spec else ("", spec)
 
 
-def read_reference(path):
+def read_medians(spec):
+    """One --medians [PREFIX=]FILE: (prefix, plotted [(key, title)], {model: {key: median}})."""
+    prefix, path = split_prefix(spec)
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"--medians '{path}': {e}")
+    if not isinstance(data, dict) or not isinstance(data.get("metrics"), list) or not isinstance(data.get("models"), list):
+        fail(f"--medians '{path}': not an xpmarl-eval report or xpmarl-seed-stats JSON with a 'metrics' table")
+    try:
+        plotted = [(m["key"], m["title"]) for m in data["metrics"] if m["plotted"]]
+        medians = {e["model"]: {key: e[key]["median"] for key, _ in plotted} for e in data["models"]}
+    except (KeyError, TypeError) as e:
+        fail(f"--medians '{path}': malformed metric table or model entry ({e!r} missing)")
+    if not plotted:
+        fail(f"--medians '{path}': its metric table marks nothing as plotted")
+    return prefix, plotted, medians
+
+
+def read_reference(path, plotted):
     try:
         with open(path) as f:
             data = json.load(f)
@@ -59,7 +72,7 @@ def read_reference(path):
         fail(f"--reference-medians '{path}': {e}")
     if not isinstance(data, dict):
         fail(f"--reference-medians '{path}': expected a JSON object of models")
-    known = {key for key, _ in METRICS}
+    known = {key for key, _ in plotted}
     for model, values in data.items():
         if model == "source":
             continue
@@ -73,9 +86,9 @@ def read_reference(path):
     return {k: v for k, v in data.items() if k != "source"}
 
 
-def read_runs(spec, group_seeds, models):
+def read_runs(spec, group_seeds, plotted, models):
     """Adds the runs of one --runs [PREFIX=]FILE to models: label -> {seed label -> rows}."""
-    prefix, path = spec.split("=", 1) if "=" in spec else ("", spec)
+    prefix, path = split_prefix(spec)
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
@@ -86,7 +99,7 @@ def read_runs(spec, group_seeds, models):
     for line, row in enumerate(rows, start=2):
         if "model" not in row:
             fail(f"--runs '{path}': no 'model' column (not an xpmarl-eval --runs-output CSV)")
-        for key, _ in METRICS:
+        for key, _ in plotted:
             try:
                 row[key] = float(row[key])
             except KeyError:
@@ -110,6 +123,8 @@ def reference_for(reference, label):
 def main():
     parser = OneLineParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--runs", action="append", help="xpmarl-eval --runs-output CSV, [PREFIX=]FILE (repeatable)")
+    parser.add_argument("--medians", action="append",
+                        help="the medians and metric table for the --runs of the same PREFIX, [PREFIX=]FILE (repeatable)")
     parser.add_argument("--group-seeds", action="store_true", help="one violin per model NAME over all its seeds")
     parser.add_argument("--out", help="directory for the PNG files (created if needed)")
     parser.add_argument("--reference-medians", help="JSON file of reference medians per model")
@@ -121,14 +136,37 @@ def main():
         import matplotlib.pyplot as plt
     except ImportError as e:
         fail(f"matplotlib is not available ({e}); install python3-matplotlib")
-    reference = read_reference(args.reference_medians) if args.reference_medians else {}
+    if not args.medians:
+        fail("--medians is required (xpmarl-eval's report, or xpmarl-seed-stats's JSON with --group-seeds)")
+    medians_by_prefix = {}
+    plotted = None
+    for spec in args.medians:
+        prefix, table, medians = read_medians(spec)
+        if plotted is not None and table != plotted:
+            fail(f"--medians '{spec}': its metric table differs from the first file's")
+        if prefix in medians_by_prefix:
+            fail(f"--medians '{spec}': a second file for prefix '{prefix}'")
+        plotted = table
+        medians_by_prefix[prefix] = medians
+    reference = read_reference(args.reference_medians, plotted) if args.reference_medians else {}
     if args.check:
         return
     if not args.runs or not args.out:
         fail("--runs and --out are required")
-    models = {}
+    models, markers = {}, {}
     for spec in args.runs:
-        read_runs(spec, args.group_seeds, models)
+        prefix, path = split_prefix(spec)
+        if prefix not in medians_by_prefix:
+            fail(f"--runs '{spec}': no --medians file with prefix '{prefix}'")
+        before = set(models)
+        read_runs(spec, args.group_seeds, plotted, models)
+        for label in models:
+            if label in before:
+                continue
+            name = label[len(prefix) + 1:] if prefix else label
+            if name not in medians_by_prefix[prefix]:
+                fail(f"--runs '{spec}': no median for model '{name}' in the --medians file of prefix '{prefix}'")
+            markers[label] = medians_by_prefix[prefix][name]
     labels = list(models)
     # The folder only once every input has been read, so a bad input leaves nothing behind.
     try:
@@ -137,16 +175,15 @@ def main():
         fail(f"--out '{args.out}': {e.strerror}")
     if not os.access(args.out, os.W_OK):
         fail(f"--out '{args.out}': not writable")
-    for key, title in METRICS:
+    for key, title in plotted:
         values = [[r[key] for seed in models[m].values() for r in seed] for m in labels]
         fig, ax = plt.subplots(figsize=(max(4.0, 1.6 * len(labels) + 1.5), 4.0))
         positions = list(range(1, len(labels) + 1))
         parts = ax.violinplot(values, positions=positions, showextrema=False)
         for body in parts["bodies"]:
             body.set_alpha(0.45)
-        medians = [statistics.median([protocol_median([r[key] for r in seed]) for seed in models[m].values()])
-                   for m in labels]
-        ax.scatter(positions, medians, marker="_", s=600, color="black", zorder=3,
+        marked = [(p, markers[m][key]) for p, m in zip(positions, labels) if markers[m][key] is not None]
+        ax.scatter([p for p, _ in marked], [v for _, v in marked], marker="_", s=600, color="black", zorder=3,
                    label="median over seeds of the protocol median" if args.group_seeds
                    else "median (max and min run dropped)")
         ref = [(p, reference_for(reference, m.split(" ")[-1])) for p, m in zip(positions, labels)]

@@ -35,8 +35,8 @@ for n in 15 30 45; do
     points+=("authors:$n=$out/stats_authors_a$n.json")
   fi
 done
-runs=(--runs "ours=$out/ours_a15.csv")
-[[ -n ${AUTHORS:-} ]] && runs+=(--runs "authors=$out/authors_a15.csv")
+runs=(--runs "ours=$out/ours_a15.csv" --medians "ours=$out/stats_ours_a15.json")
+[[ -n ${AUTHORS:-} ]] && runs+=(--runs "authors=$out/authors_a15.csv" --medians "authors=$out/stats_authors_a15.json")
 /usr/bin/python3 evaluation/plot_eval.py "${runs[@]}" --group-seeds --out "$out/figures" \
   --reference-medians evaluation/paper_medians.json
 /usr/bin/python3 evaluation/plot_density.py --models m1,m2 --out "$out/figures/density_cr_total.png" "${points[@]}" \

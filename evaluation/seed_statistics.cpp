@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "core/error.h"
 
@@ -56,11 +57,23 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-double trimmedMedian(std::vector<double> runs) {
-  if (runs.empty()) throw Error("trimmed median of nothing");
+namespace {
+// SPEC §6.2: without the single largest and smallest value (if there are more than two).
+std::vector<double> trimmedSample(std::vector<double> runs, const char* what) {
+  if (runs.empty()) throw Error(std::string(what) + " of nothing");
   std::sort(runs.begin(), runs.end());
   if (runs.size() > 2) runs = std::vector<double>(runs.begin() + 1, runs.end() - 1);
-  return median(std::move(runs));
+  return runs;
+}
+}  // namespace
+
+double trimmedMedian(std::vector<double> runs) { return median(trimmedSample(std::move(runs), "trimmed median")); }
+
+double trimmedMean(std::vector<double> runs) {
+  const std::vector<double> kept = trimmedSample(std::move(runs), "trimmed mean");
+  double mean = 0;
+  for (double x : kept) mean += x / static_cast<double>(kept.size());
+  return mean;
 }
 
 SeedSummary summarizeSeeds(const std::vector<std::vector<double>>& runs_per_seed, const BootstrapDef& def) {

@@ -20,6 +20,8 @@ namespace xpmarl {
 // The paper's per-run statistic (SPEC §6.2): drop the single largest and smallest value (if more than two),
 // the median of the rest (the mean of the two middle values for an even count). Throws Error if empty.
 double trimmedMedian(std::vector<double> runs);
+// The mean of the same trimmed sample (the report's second number per metric). Throws Error if empty.
+double trimmedMean(std::vector<double> runs);
 double median(std::vector<double> v);  // Throws Error if empty.
 
 struct Interval {

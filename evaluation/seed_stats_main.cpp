@@ -1,7 +1,7 @@
 // xpmarl-seed-stats: the statistics over training seeds (seed_statistics.h) from xpmarl-eval reports. Every
 // model entry of the reports whose label is NAME:POLICY (or NAME) is one seed of model NAME (m1..m5, rule), in
-// the order given; the per-run values are the report's. For each model and metric (CR total, agent-agent,
-// agent-lane, agent-vehicle, relative average speed): every seed's value, the median over seeds with its 95 % hierarchical
+// the order given; the per-run values are the report's. For each model and metric with a statistic
+// (run_values.h: the collision rates, relative average speed, both centre-line deviations): every seed's value, the median over seeds with its 95 % hierarchical
 // bootstrap interval; the change relative to --baseline with its interval; and for every other model the
 // one-sided exact permutation test "model < baseline" on the per-seed values. The test has that direction for
 // every metric: for a collision rate a small p favours the model, for the speed it says the model is slower.
@@ -20,13 +20,21 @@
 #include "cli.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "run_values.h"
 #include "seed_statistics.h"
 
 namespace {
 
-const std::vector<std::string> kMetrics{"collision_rate_total", "collision_rate_agent_agent",
-                                        "collision_rate_agent_lane", "collision_rate_agent_vehicle",
-                                        "relative_average_speed"};
+// The metrics with a per-run statistic (run_values.h), in the table's order.
+const std::vector<std::string>& statisticKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const xpmarl::RunValueDef& d : xpmarl::runValueDefs())
+      if (d.statistic) k.push_back(d.key);
+    return k;
+  }();
+  return keys;
+}
 
 struct Seed {
   std::string label;  // NAME:POLICY as in the report
@@ -53,7 +61,7 @@ std::vector<std::pair<std::string, std::vector<Seed>>> seedsOf(const std::vector
         Seed s;
         s.label = m.at("model").get<std::string>();
         for (const nlohmann::json& run : m.at("runs"))
-          for (const std::string& k : kMetrics) s.runs[k].push_back(run.at(k).get<double>());
+          for (const std::string& k : statisticKeys()) s.runs[k].push_back(run.at(k).get<double>());
         const std::string name = s.label.substr(0, s.label.find(':'));
         auto it = std::find_if(models.begin(), models.end(), [&](const auto& e) { return e.first == name; });
         if (it == models.end()) it = models.insert(models.end(), {name, {}});
@@ -102,20 +110,20 @@ int seedStats(int argc, char** argv) {
   if (base == models.end()) throw xpmarl::ConfigError({"--baseline " + baseline + ": no such model in the reports"});
   for (const auto& [name, seeds] : models)
     for (const Seed& s : seeds)
-      for (const std::string& k : kMetrics)
+      for (const std::string& k : statisticKeys())
         if (s.runs.at(k).size() != seeds.front().runs.at(k).size())
           throw xpmarl::Error(s.label + ": " + std::to_string(s.runs.at(k).size()) + " runs, " + seeds.front().label +
                               " has " + std::to_string(seeds.front().runs.at(k).size()));
 
   nlohmann::json out{{"reports", reports}, {"baseline", baseline}, {"bootstrap_replicates", boot.replicates},
-                     {"bootstrap_seed", boot.seed}, {"models", nlohmann::json::array()}};
+                     {"bootstrap_seed", boot.seed}, {"metrics", xpmarl::runValueDefsJson()}, {"models", nlohmann::json::array()}};
   std::ostringstream md;
   md << "| model | seeds | metric | median over seeds [95 % CI] | per seed | vs " << baseline
      << " [95 % CI] | p (model < " << baseline << ") |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [name, seeds] : models) {
     nlohmann::json entry{{"model", name}, {"seeds", nlohmann::json::array()}};
     for (const Seed& s : seeds) entry["seeds"].push_back(s.label);
-    for (const std::string& k : kMetrics) {
+    for (const std::string& k : statisticKeys()) {
       const auto runs = runsOf(seeds, k);
       const xpmarl::SeedSummary s = xpmarl::summarizeSeeds(runs, boot);
       nlohmann::json m{{"per_seed", s.seed_values}, {"median", s.value}, {"ci95", {s.ci95.low, s.ci95.high}}};

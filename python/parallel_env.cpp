@@ -8,6 +8,7 @@
 #include "core/seed.h"
 #include "env/observation.h"
 #include "run_session.h"
+#include "run_values.h"
 
 namespace py = pybind11;
 
@@ -216,18 +217,17 @@ void ParallelEnv::close() {
 }
 
 py::dict ParallelEnv::metrics() const {
-  const RunMetricsSummary m = metrics_.summary();
+  RunResult result;  // the step metrics only: the values of the table that need nothing else
+  result.metrics = metrics_.summary();
   py::dict d;
-  d["steps"] = m.steps;
-  d["collision_rate_agent_agent"] = m.collision_rate_agent_agent;
-  d["collision_rate_agent_lane"] = m.collision_rate_agent_lane;
-  d["collision_rate_total"] = m.collision_rate_total;
-  d["collision_rate_agent_vehicle"] = m.collision_rate_agent_vehicle;
-  d["relative_average_speed"] = m.relative_average_speed;
-  d["centerline_deviation"] = m.centerline_deviation;
-  d["centerline_deviation_reference"] = m.centerline_deviation_reference;
-  d["mean_speed"] = m.mean_speed;
-  d["mean_centerline_distance"] = m.mean_centerline_distance;
+  for (const RunValueDef& def : runValueDefs()) {
+    if (!def.of_metrics) continue;
+    const double v = def.of(result);
+    if (def.integer)
+      d[def.key] = static_cast<std::int64_t>(v);
+    else
+      d[def.key] = v;
+  }
   return d;
 }
 

@@ -47,7 +47,9 @@ nlohmann::json entry(const std::string& label, double base, double step) {
                     {"collision_rate_agent_agent", base},
                     {"collision_rate_agent_lane", 0.0},
                     {"collision_rate_agent_vehicle", 0.0},
-                    {"relative_average_speed", 88.0 + k}});
+                    {"relative_average_speed", 88.0 + k},
+                    {"centerline_deviation", 10.0},
+                    {"centerline_deviation_reference", 22.0}});
   return {{"model", label}, {"runs", runs}};
 }
 

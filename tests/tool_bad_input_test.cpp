@@ -81,16 +81,31 @@ class ToolBadInput : public ::testing::Test {
 };
 
 TEST_F(ToolBadInput, PlotEval) {
-  const std::string runs = kSource + "/docs/results/eval_mode.csv";
+  // A medians file as xpmarl-eval writes it (the metric table and the models' medians) and runs that fit it.
+  write("table.json", R"J({"metrics": [{"key": "collision_rate_total", "title": "CR total (%)", "statistic": true,
+                                       "plotted": true},
+                                      {"key": "relative_average_speed", "title": "speed (%)", "statistic": true,
+                                       "plotted": true}],
+                          "models": [{"model": "m1", "collision_rate_total": {"median": 2.0},
+                                      "relative_average_speed": {"median": 60.0}}]})J");
+  write("other.json", R"J({"metrics": [{"key": "collision_rate_total", "title": "CR total (%)", "statistic": true,
+                                       "plotted": true}], "models": []})J");
+  write("ok.csv", "model,seed,collision_rate_total,relative_average_speed\nm1,0,1,50\nm1,1,2,60\nm1,2,3,70\n");
+  const std::string t = " --medians table.json";
   expectAll(kPython + " " + kSource + "/evaluation/plot_eval.py", "plot_eval.py: error: ",
-            {{"--runs missing.csv --out figs", "figs", "No such file"},
-             {"--runs garbage.txt --out figs", "figs", "no runs"},
-             {"--runs nocolumn.csv --out figs", "figs", "no 'collision_rate_total' column"},
-             {"--runs nonnumeric.csv --out figs", "figs", "line 2: 'collision_rate_total' is not a number"},
-             {"--runs " + runs + " --out figs --reference-medians list.json", "figs", "expected a JSON object"},
-             {"--runs " + runs + " --out figs --reference-medians truncated.json", "figs", "truncated.json"},
-             {"--runs " + runs + " --out /proc/figs", "", "--out '/proc/figs'"},
-             {"--runs " + runs + " --out figs --bogus", "figs", "unrecognized arguments: --bogus"}});
+            {{"--runs missing.csv --out figs" + t, "figs", "No such file"},
+             {"--runs garbage.txt --out figs" + t, "figs", "no runs"},
+             {"--runs nocolumn.csv --out figs" + t, "figs", "no 'collision_rate_total' column"},
+             {"--runs nonnumeric.csv --out figs" + t, "figs", "line 2: 'collision_rate_total' is not a number"},
+             {"--runs ok.csv --out figs" + t + " --reference-medians list.json", "figs", "expected a JSON object"},
+             {"--runs ok.csv --out figs" + t + " --reference-medians truncated.json", "figs", "truncated.json"},
+             {"--runs ok.csv --out /proc/figs" + t, "", "--out '/proc/figs'"},
+             {"--runs ok.csv --out figs" + t + " --bogus", "figs", "unrecognized arguments: --bogus"},
+             {"--runs ok.csv --out figs", "figs", "--medians is required"},
+             {"--runs ok.csv --out figs --medians list.json", "figs", "not an xpmarl-eval report"},
+             {"--runs ok.csv --out figs --medians truncated.json", "figs", "--medians 'truncated.json'"},
+             {"--runs ok.csv --out figs --medians other.json", "figs", "no median for model 'm1'"},
+             {"--runs ours=ok.csv --out figs" + t, "figs", "no --medians file with prefix 'ours'"}});
 }
 
 TEST_F(ToolBadInput, PlotDensity) {

@@ -100,7 +100,14 @@ TEST(XpmarlEval, ParallelJobsGiveTheResultsOfOneProcess) {
   for (const char* png : {"collision_rate_total.png", "relative_average_speed.png", "centerline_deviation.png",
                           "centerline_deviation_reference.png"})
     EXPECT_GT(fs::file_size(figures / png), 1000u) << png;
-  EXPECT_FALSE(fs::exists(figures / ".runs.csv"));  // the script's scratch input is gone
+  EXPECT_FALSE(fs::exists(figures / ".runs.csv"));  // the script's scratch inputs are gone
+  EXPECT_FALSE(fs::exists(figures / ".report.json"));
+  // One table names the values: the report's metric list is the CSV's header after model and seed.
+  std::string columns = "model,seed";
+  const nlohmann::json report = nlohmann::json::parse(slurp(scratch("one.json")));
+  for (const auto& m : report.at("metrics"))
+    columns += "," + m.at("key").get<std::string>();
+  EXPECT_EQ(header, columns);
 }
 
 // Every model and policy is checked before the first run: a bad second and third model are both reported, and
