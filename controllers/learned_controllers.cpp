@@ -36,9 +36,9 @@ LearnedController::LearnedController(const LearnedControllerDef& def)
 LearnedController::LearnedController(const LearnedControllerDef& def, std::shared_ptr<PolicySet> policies)
     : def_(def), policies_(std::move(policies)) {
   const DecisionSeeds seeds = decisionSeeds(def.seed);
-  decision_ = std::make_unique<TorchDecisionPolicy>(*policies_, def.sample_actions, seeds.decision);
+  decision_ = std::make_unique<ActorDecisionPolicy>(*policies_, def.sample_actions, seeds.decision);
   if (usesPriorityPolicy(def.variant))
-    priority_ = std::make_unique<TorchPriorityPolicy>(*policies_, def.sample_actions, seeds.priority);
+    priority_ = std::make_unique<ActorPriorityPolicy>(*policies_, def.sample_actions, seeds.priority);
   DecisionPipelineDef p;
   p.variant = def.variant;
   p.level_batched = def.level_batched;

@@ -1,7 +1,7 @@
 #pragma once
 // The five model variants (xp/model_variant.h) as controller strategies over learned (or randomly initialised)
-// policies: the decision pipeline of src/xp (the same code training collects its rollouts with) on LibTorch
-// actors. Actions are the policies' deterministic mode (evaluation) unless sample_actions. SUMO-driven
+// policies: the decision pipeline of src/xp (the same code training collects its rollouts with) on the actors
+// of rl/torch_policy.h (the forward pass of rl/actor_forward.h). Actions are the policies' deterministic mode (evaluation) unless sample_actions. SUMO-driven
 // background vehicles are observed neighbours with zero action slots.
 #include <array>
 #include <cstdint>
@@ -50,8 +50,8 @@ class LearnedController final : public Controller {
  private:
   LearnedControllerDef def_;
   std::shared_ptr<PolicySet> policies_;
-  std::unique_ptr<TorchDecisionPolicy> decision_;
-  std::unique_ptr<TorchPriorityPolicy> priority_;
+  std::unique_ptr<ActorDecisionPolicy> decision_;
+  std::unique_ptr<ActorPriorityPolicy> priority_;
   std::unique_ptr<DecisionPipeline> pipeline_;
   Decision last_;
 };

@@ -1,12 +1,13 @@
-// xpmarl-bench-xp: per-step decision latency of XP-MARL (SPEC §7.4), CPU, one LibTorch thread, with the
-// networks xpmarl-sumo runs (LibTorch actors of the real size, 2 x 256 tanh, randomly initialised,
+// xpmarl-bench-xp: per-step decision latency of XP-MARL (SPEC §7.4), CPU, one thread, with the networks
+// xpmarl-sumo runs (the actors of rl/torch_policy.h, of the real size, 2 x 256 tanh, randomly initialised,
 // deterministic mode actions). One step = the priority actor's pass on all agents + rank (argsort) + the
 // decision passes with action propagation. Observations are random; neighbour graphs come from random
 // positions in the 4.5 x 4.0 m CPM world (2 nearest centres), re-drawn every step.
 // Cases: 15 and 200 agents; sequential (one pass per agent in rank order, the reference), level-batched
-// (one pass per dependency level) and, for comparison, opponent modelling (M3, two passes of all agents).
+// (one pass per dependency level), for comparison opponent modelling (M3, two passes of all agents), and M2
+// (plain MAPPO: one decision pass of all agents on 32 values, no priorities).
 // It also reports the largest difference between level-batched and sequential actions on the same inputs
-// (0 expected: every pass runs on the full agent batch, each agent at its own row).
+// (0 expected: a row's arithmetic does not depend on the rows that share its pass).
 // usage: xpmarl-bench-xp [--steps N] [--seed S] [--metrics-output FILE]
 #include <algorithm>
 #include <chrono>
@@ -57,9 +58,15 @@ StepInput randomStep(int n, std::mt19937_64& rng) {
   return s;
 }
 
-enum class Mode { Sequential, LevelBatched, OpponentModeling };
+enum class Mode { Sequential, LevelBatched, OpponentModeling, PlainMappo };
 const char* modeName(Mode m) {
-  return m == Mode::Sequential ? "sequential" : m == Mode::LevelBatched ? "level-batched" : "opponent-modelling";
+  switch (m) {
+    case Mode::Sequential: return "sequential";
+    case Mode::LevelBatched: return "level-batched";
+    case Mode::OpponentModeling: return "opponent-modelling";
+    case Mode::PlainMappo: return "m2";
+  }
+  return "";
 }
 
 struct Measured {
@@ -80,8 +87,11 @@ double quantile(std::vector<double> v, double q) {
 
 Measured run(int n, Mode mode, int steps, std::uint64_t seed) {
   xpmarl::PolicySet set = xpmarl::PolicySet::random(kObs, true, seed);
-  xpmarl::TorchDecisionPolicy policy(set, false, seed);
-  xpmarl::TorchPriorityPolicy priority(set, false, seed);
+  xpmarl::PolicySet plain = xpmarl::PolicySet::random(32, false, seed);
+  xpmarl::ActorDecisionPolicy policy(mode == Mode::PlainMappo ? plain : set, false, seed);
+  xpmarl::ActorPriorityPolicy priority(set, false, seed);
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a) all[static_cast<std::size_t>(a)] = a;
   std::mt19937_64 rng(seed + static_cast<std::uint64_t>(n));
   Measured m;
   m.agents = n;
@@ -93,6 +103,18 @@ Measured run(int n, Mode mode, int steps, std::uint64_t seed) {
     const StepInput in = randomStep(n, rng);
     const auto t0 = std::chrono::steady_clock::now();
     policy.beginStep(n);
+    if (mode == Mode::PlainMappo) {
+      const xpmarl::ObservationBatch obs = in.observations.leftCols(32);
+      const Eigen::MatrixX2d actions = policy.act(obs, all);
+      const double dt = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      if (t >= 0 && actions.rows() == n) {
+        us.push_back(dt);
+        m.passes_mean += 1;
+        m.passes_max = 1;
+        m.max_batch_mean += n;
+      }
+      continue;
+    }
     const std::vector<int> rank =
         xpmarl::rankByPriority(priority.scores(in.observations.leftCols(32)));
     xpmarl::PropagationResult r;
@@ -125,7 +147,7 @@ int benchmark(int argc, char** argv) {
   int steps = 1000;
   std::uint64_t seed = 1;
   CLI::App app("XP-MARL decision latency per step (priority pass, rank, decision passes with action "
-               "propagation) for 15 and 200 agents: sequential, level-batched, opponent modelling.",
+               "propagation) for 15 and 200 agents: sequential, level-batched, opponent modelling, and M2's one pass.",
                "xpmarl-bench-xp");
   xpmarl::configureApp(app);
   app.add_option("--steps", steps, "measured steps per case")->type_name("N")->transform(xpmarl::integerAtLeast(1));
@@ -139,7 +161,7 @@ int benchmark(int argc, char** argv) {
   xpmarl::useTorchThreads(1);
   std::vector<Measured> rows;
   for (int n : {15, 200})
-    for (Mode mode : {Mode::Sequential, Mode::LevelBatched, Mode::OpponentModeling})
+    for (Mode mode : {Mode::Sequential, Mode::LevelBatched, Mode::OpponentModeling, Mode::PlainMappo})
       rows.push_back(run(n, mode, steps, seed));
   nlohmann::json j = nlohmann::json::array();
   std::printf("%-7s %-19s %6s %11s %10s %10s %11s %10s %10s %13s\n", "agents", "mode", "steps", "passes_mean",

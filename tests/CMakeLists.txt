@@ -8,7 +8,8 @@ set(XPMARL_UNIT_TESTS
   action_propagator atomic_file bicycle_model cav_dynamics collision_attribution collision_checker
   communication_noise geometry_intersection geometry_polyline observation opponent_modeling path_tracker
   priority_ranker progress random_priority reward road_map run_metrics seed_statistics spawner)
-set(XPMARL_RL_UNIT_TESTS gae networks ppo_loss rollout_protocol tanh_normal train_config zero_slots scenario_mixture rollout_auth rollout_socket)
+set(XPMARL_RL_UNIT_TESTS gae networks ppo_loss rollout_protocol tanh_normal train_config zero_slots scenario_mixture rollout_auth rollout_socket
+  runtime_actor)
 
 # Splits the *_test.cpp files of DIR into UNIT_OUT (named in UNIT_NAMES) and INTEGRATION_OUT.
 function(xpmarl_split_tests dir unit_names unit_out integration_out)

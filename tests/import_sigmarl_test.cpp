@@ -124,14 +124,14 @@ TEST_F(ImportSigmarl, ConvertedActorsActAsPyTorchRunsTheStateDicts) {
   const ObservationBatch decision_obs = rowsOf(expected["decision_obs"]);
   std::vector<int> agents;
   for (int i = 0; i < decision_obs.rows(); ++i) agents.push_back(i);
-  TorchDecisionPolicy decision(set, false, 1);
+  ActorDecisionPolicy decision(set, false, 1);
   decision.beginStep(static_cast<int>(agents.size()));
   const Eigen::MatrixX2d actions = decision.act(decision_obs, agents);
   for (long i = 0; i < actions.rows(); ++i)
     for (int k = 0; k < 2; ++k)
       EXPECT_NEAR(actions(i, k), expected["decision_actions"][i][k].get<double>(), 1e-5) << "agent " << i;
 
-  TorchPriorityPolicy priority(set, false, 1);
+  ActorPriorityPolicy priority(set, false, 1);
   const std::vector<double> scores = priority.scores(rowsOf(expected["priority_obs"]));
   ASSERT_EQ(scores.size(), expected["priority_scores"].size());
   for (std::size_t i = 0; i < scores.size(); ++i)

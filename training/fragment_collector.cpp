@@ -18,14 +18,14 @@ void append(std::vector<float>& dst, const ObservationBatch& m) {
 
 // The sampling policies and the pipeline of one stream.
 struct Sampler {
-  TorchDecisionPolicy decision;
-  std::unique_ptr<TorchPriorityPolicy> priority;
+  ActorDecisionPolicy decision;
+  std::unique_ptr<ActorPriorityPolicy> priority;
   DecisionPipeline pipeline;
 
   Sampler(PolicySet& set, const DecisionPipelineDef& def, std::uint64_t seed)
       : decision(set, true, decisionSeeds(seed).decision),
         priority(usesPriorityPolicy(def.variant)
-                     ? std::make_unique<TorchPriorityPolicy>(set, true, decisionSeeds(seed).priority)
+                     ? std::make_unique<ActorPriorityPolicy>(set, true, decisionSeeds(seed).priority)
                      : nullptr),
         pipeline(def, decision, priority.get(), seed) {}
 };

@@ -1,5 +1,6 @@
 #pragma once
 // What a PolicySet holds (torch side; for the trainer and torch_policy.cpp only).
+#include "rl/actor_forward.h"
 #include "rl/networks.h"
 
 namespace xpmarl {
@@ -10,5 +11,8 @@ struct PolicyWeights {
   ActionBox decision_box = ActionBox::cpmDecision();
   ActionBox priority_box = ActionBox::priorityScore();
 };
+
+// The acting forward pass of an actor (actor_forward.h): a copy of its weights as they are now.
+ActorForward actorForward(const ActorNet& actor, ActorKernel kernel = ActorKernel::Fastest);
 
 }  // namespace xpmarl

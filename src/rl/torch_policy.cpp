@@ -1,5 +1,6 @@
 #include "rl/torch_policy.h"
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -10,6 +11,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "rl/policy_weights.h"
+#include "rl/actor_forward.h"
 #include "rl/tanh_normal.h"
 
 namespace xpmarl {
@@ -54,17 +56,51 @@ void addActor(c10::Dict<std::string, at::Tensor>& d, const ActorNet& actor, cons
   for (const auto& p : actor->named_parameters()) d.insert(prefix + p.key(), p.value().detach().clone());
 }
 
-// Rows placed at their agents' positions in an n-row float batch (others zero).
-at::Tensor agentBatch(const ObservationBatch& rows, const std::vector<int>& agents, int n, int width) {
-  at::Tensor batch = at::zeros({n, width}, at::kFloat);
-  float* dst = batch.data_ptr<float>();
-  for (std::size_t k = 0; k < agents.size(); ++k) {
-    const int a = agents[k];
-    if (a < 0 || a >= n) throw Error("policy: agent index " + std::to_string(a) + " outside this step's batch");
-    for (int c = 0; c < width; ++c) dst[a * width + c] = static_cast<float>(rows(static_cast<long>(k), c));
+}  // namespace
+
+ActorForward actorForward(const ActorNet& actor, ActorKernel kernel) {
+  std::vector<std::pair<Eigen::MatrixXf, Eigen::VectorXf>> layers;
+  std::map<std::string, at::Tensor> params;
+  for (const auto& p : actor->named_parameters()) params[p.key()] = p.value().detach().to(at::kFloat).contiguous();
+  for (int i = 0;; i += 2) {
+    auto w = params.find("layers." + std::to_string(i) + ".weight");
+    if (w == params.end()) break;
+    const at::Tensor& b = params.at("layers." + std::to_string(i) + ".bias");
+    // torch is row-major [out, in]: a row-major map of the same bytes.
+    const Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> wm(
+        w->second.data_ptr<float>(), w->second.size(0), w->second.size(1));
+    layers.emplace_back(Eigen::MatrixXf(wm), Eigen::Map<const Eigen::VectorXf>(b.data_ptr<float>(), b.size(0)));
   }
-  return batch;
+  return ActorForward(layers, actor->config(), kernel);
 }
+
+namespace {
+
+// The TanhNormal of an action box in float (tanh_normal.h), per dimension: a = tanh(z) * half + mid and
+// log p(a) = sum_d [log N(z; loc, scale) - log(1 - tanh^2 z)] - sum_d log half (the stable form).
+struct BoxMap {
+  explicit BoxMap(const ActionBox& box) {
+    for (int k = 0; k < box.dims(); ++k) {
+      mid.push_back(static_cast<float>(0.5 * (box.high[k] + box.low[k])));
+      half.push_back(static_cast<float>(0.5 * (box.high[k] - box.low[k])));
+      log_half_sum += std::log(0.5 * (box.high[k] - box.low[k]));
+    }
+  }
+  float action(float z, int k) const { return std::tanh(z) * half[k] + mid[k]; }
+  float logProb(const float* z, const float* loc, const float* scale) const {
+    static const double kLogSqrt2Pi = 0.5 * std::log(2.0 * M_PI), kLog2 = std::log(2.0);
+    double sum = 0;
+    for (std::size_t k = 0; k < mid.size(); ++k) {
+      const double u = (double(z[k]) - loc[k]) / scale[k];
+      const double m2z = -2.0 * z[k];
+      const double softplus = m2z > 20.0 ? m2z : std::log1p(std::exp(m2z));
+      sum += -0.5 * u * u - std::log(double(scale[k])) - kLogSqrt2Pi - 2.0 * (kLog2 - z[k] - softplus);
+    }
+    return static_cast<float>(sum - log_half_sum);
+  }
+  std::vector<float> mid, half;
+  double log_half_sum = 0;
+};
 
 }  // namespace
 
@@ -130,106 +166,116 @@ std::string PolicySet::bytes() const {
 
 void PolicySet::save(const std::string& path) const { writeFileAtomically(path, bytes()); }
 
-struct TorchDecisionPolicy::State {
-  ActorNet actor{nullptr};
-  ActionBox box;
+struct ActorDecisionPolicy::State {
+  ActorForward actor;
+  BoxMap box;
   bool sample = false;
   at::Generator generator;
   int n = 0;
-  at::Tensor noise;  // [n, 2] standard normals of this step
+  std::vector<float> noise;  // [n * 2] standard normals of this step
   std::vector<float> latents, log_probs;
+  std::vector<float> obs, loc, scale;  // scratch of a pass
 };
 
-TorchDecisionPolicy::TorchDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed)
-    : state_(std::make_shared<State>()) {
-  state_->actor = set.weights().decision;
-  state_->box = set.weights().decision_box;
-  state_->sample = sample;
-  state_->generator = makeTorchGenerator(seed);
-}
+ActorDecisionPolicy::ActorDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed)
+    : state_(std::make_shared<State>(State{actorForward(set.weights().decision), BoxMap(set.weights().decision_box),
+                                           sample, makeTorchGenerator(seed)})) {}
 
-int TorchDecisionPolicy::observationSize() const { return state_->actor->obsDim(); }
+int ActorDecisionPolicy::observationSize() const { return state_->actor.obsDim(); }
 
-void TorchDecisionPolicy::beginStep(int n_agents) {
-  state_->n = n_agents;
-  if (state_->sample) state_->noise = at::randn({n_agents, kActionDims}, state_->generator, at::kFloat);
-  state_->latents.assign(static_cast<std::size_t>(n_agents) * kActionDims, 0.f);
-  state_->log_probs.assign(static_cast<std::size_t>(n_agents), 0.f);
-}
-
-const std::vector<float>& TorchDecisionPolicy::latents() const { return state_->latents; }
-const std::vector<float>& TorchDecisionPolicy::logProbs() const { return state_->log_probs; }
-
-Eigen::MatrixX2d TorchDecisionPolicy::act(const ObservationBatch& rows, const std::vector<int>& agents) {
+void ActorDecisionPolicy::beginStep(int n_agents) {
   State& s = *state_;
-  if (rows.rows() != static_cast<long>(agents.size())) throw Error("policy: one observation row per agent");
-  if (rows.cols() != s.actor->obsDim())
+  s.n = n_agents;
+  if (s.sample) {
+    const at::Tensor noise = at::randn({n_agents, kActionDims}, s.generator, at::kFloat).contiguous();
+    s.noise.assign(noise.data_ptr<float>(), noise.data_ptr<float>() + noise.numel());
+  }
+  s.latents.assign(static_cast<std::size_t>(n_agents) * kActionDims, 0.f);
+  s.log_probs.assign(static_cast<std::size_t>(n_agents), 0.f);
+}
+
+const std::vector<float>& ActorDecisionPolicy::latents() const { return state_->latents; }
+const std::vector<float>& ActorDecisionPolicy::logProbs() const { return state_->log_probs; }
+
+Eigen::MatrixX2d ActorDecisionPolicy::act(const ObservationBatch& rows, const std::vector<int>& agents) {
+  State& s = *state_;
+  const int width = s.actor.obsDim(), k = static_cast<int>(agents.size());
+  if (rows.rows() != k) throw Error("policy: one observation row per agent");
+  if (rows.cols() != width)
     throw Error("policy: observation width " + std::to_string(rows.cols()) + ", the actor reads " +
-                std::to_string(s.actor->obsDim()));
-  torch::NoGradGuard no_grad;
-  const NormalParams params = s.actor->forward(agentBatch(rows, agents, s.n, s.actor->obsDim()));
-  at::Tensor z = params.loc;
-  if (s.sample) z = params.loc + params.scale * s.noise;
-  z = z.contiguous();
-  const TanhNormal dist(params.loc, params.scale, s.box);
-  const at::Tensor action = dist.toAction(z).contiguous();
-  const at::Tensor logp = dist.logProbOfLatent(z).contiguous();
-  const float* a = action.data_ptr<float>();
-  const float* zp = z.data_ptr<float>();
-  const float* lp = logp.data_ptr<float>();
-  Eigen::MatrixX2d out(static_cast<long>(agents.size()), 2);
-  for (std::size_t k = 0; k < agents.size(); ++k) {
-    const int i = agents[k];
-    out(static_cast<long>(k), 0) = a[i * 2];
-    out(static_cast<long>(k), 1) = a[i * 2 + 1];
-    s.latents[i * 2] = zp[i * 2];
-    s.latents[i * 2 + 1] = zp[i * 2 + 1];
-    s.log_probs[i] = lp[i];
+                std::to_string(width));
+  for (int a : agents)
+    if (a < 0 || a >= s.n) throw Error("policy: agent index " + std::to_string(a) + " outside this step's batch");
+  s.obs.resize(static_cast<std::size_t>(k) * width);
+  for (int r = 0; r < k; ++r)
+    for (int c = 0; c < width; ++c) s.obs[static_cast<std::size_t>(r) * width + c] = static_cast<float>(rows(r, c));
+  s.loc.resize(static_cast<std::size_t>(k) * kActionDims);
+  s.scale.resize(s.loc.size());
+  s.actor.forward(s.obs.data(), k, s.loc.data(), s.scale.data());
+  Eigen::MatrixX2d out(k, 2);
+  for (int r = 0; r < k; ++r) {
+    const int i = agents[static_cast<std::size_t>(r)];
+    float* z = &s.latents[static_cast<std::size_t>(i) * kActionDims];
+    const float* loc = &s.loc[static_cast<std::size_t>(r) * kActionDims];
+    const float* scale = &s.scale[static_cast<std::size_t>(r) * kActionDims];
+    for (int d = 0; d < kActionDims; ++d) {
+      z[d] = s.sample ? loc[d] + scale[d] * s.noise[static_cast<std::size_t>(i) * kActionDims + d] : loc[d];
+      out(r, d) = s.box.action(z[d], d);
+    }
+    s.log_probs[static_cast<std::size_t>(i)] = s.box.logProb(z, loc, scale);
   }
   return out;
 }
 
-struct TorchPriorityPolicy::State {
-  ActorNet actor{nullptr};
-  ActionBox box;
+struct ActorPriorityPolicy::State {
+  ActorForward actor;
+  BoxMap box;
   bool sample = false;
   at::Generator generator;
   std::vector<float> latents, log_probs;
+  std::vector<float> obs, loc, scale;  // scratch of a pass
 };
 
-TorchPriorityPolicy::TorchPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed)
-    : state_(std::make_shared<State>()) {
+namespace {
+const ActorNet& priorityActorOf(PolicySet& set) {
   if (set.weights().priority.is_empty()) throw Error("this policy has no priority actor (needed by M1 and M5)");
-  state_->actor = set.weights().priority;
-  state_->box = set.weights().priority_box;
-  state_->sample = sample;
-  state_->generator = makeTorchGenerator(seed);
+  return set.weights().priority;
 }
+}  // namespace
 
-int TorchPriorityPolicy::observationSize() const { return state_->actor->obsDim(); }
+ActorPriorityPolicy::ActorPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed)
+    : state_(std::make_shared<State>(State{actorForward(priorityActorOf(set)), BoxMap(set.weights().priority_box),
+                                           sample, makeTorchGenerator(seed)})) {}
 
-std::vector<double> TorchPriorityPolicy::scores(const ObservationBatch& observations) {
+int ActorPriorityPolicy::observationSize() const { return state_->actor.obsDim(); }
+
+std::vector<double> ActorPriorityPolicy::scores(const ObservationBatch& observations) {
   State& s = *state_;
-  if (observations.cols() != s.actor->obsDim()) throw Error("priority policy: observations must have 32 values");
-  torch::NoGradGuard no_grad;
-  std::vector<int> all(observations.rows());
-  for (int i = 0; i < observations.rows(); ++i) all[i] = i;
-  const NormalParams params =
-      s.actor->forward(agentBatch(observations, all, static_cast<int>(observations.rows()), s.actor->obsDim()));
-  at::Tensor z = params.loc;
-  if (s.sample) z = params.loc + params.scale * at::randn(params.loc.sizes(), s.generator, at::kFloat);
-  z = z.contiguous();
-  s.latents.assign(z.data_ptr<float>(), z.data_ptr<float>() + observations.rows());
-  const TanhNormal dist(params.loc, params.scale, s.box);
-  const at::Tensor logp = dist.logProbOfLatent(z).contiguous();
-  s.log_probs.assign(logp.data_ptr<float>(), logp.data_ptr<float>() + observations.rows());
-  const at::Tensor score = dist.toAction(z).contiguous();
-  const float* p = score.data_ptr<float>();
-  return std::vector<double>(p, p + observations.rows());
+  const int width = s.actor.obsDim(), n = static_cast<int>(observations.rows());
+  if (observations.cols() != width) throw Error("priority policy: observations must have 32 values");
+  s.obs.resize(static_cast<std::size_t>(n) * width);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < width; ++c)
+      s.obs[static_cast<std::size_t>(r) * width + c] = static_cast<float>(observations(r, c));
+  s.loc.resize(static_cast<std::size_t>(n));
+  s.scale.resize(s.loc.size());
+  s.actor.forward(s.obs.data(), n, s.loc.data(), s.scale.data());
+  s.latents = s.loc;
+  if (s.sample) {
+    const at::Tensor noise = at::randn({n, 1}, s.generator, at::kFloat).contiguous();
+    for (int r = 0; r < n; ++r) s.latents[static_cast<std::size_t>(r)] += s.scale[r] * noise.data_ptr<float>()[r];
+  }
+  s.log_probs.resize(static_cast<std::size_t>(n));
+  std::vector<double> score(static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r) {
+    s.log_probs[r] = s.box.logProb(&s.latents[r], &s.loc[r], &s.scale[r]);
+    score[r] = s.box.action(s.latents[r], 0);
+  }
+  return score;
 }
 
-const std::vector<float>& TorchPriorityPolicy::latents() const { return state_->latents; }
-const std::vector<float>& TorchPriorityPolicy::logProbs() const { return state_->log_probs; }
+const std::vector<float>& ActorPriorityPolicy::latents() const { return state_->latents; }
+const std::vector<float>& ActorPriorityPolicy::logProbs() const { return state_->log_probs; }
 
 void useTorchThreads(int n) { configureTorchThreads(n); }
 

@@ -1,18 +1,21 @@
 #pragma once
-// LibTorch actors behind the torch-free policy interfaces of src/xp, and the policy file they load from.
+// The policy file and the actors that act from it, behind the torch-free policy interfaces of src/xp.
 // This header includes no torch: controllers and programs use it without compiling LibTorch.
 //
 // Policy file: the actors' weights as one torch::pickle_save dict {name: float32 tensor}, which Python
 // reads with torch.load(path): "decision.layers.<i>.weight|bias" and, for XP-MARL (M1/M5), the priority
 // actor under "priority.layers...". The architecture (observation width, hidden size, depth) is read from
 // the shapes; the scale mapping is the SPEC §7.1 default. Loading validates names and shapes and throws
-// Error naming the file for a missing, truncated or foreign file.
+// Error naming the file for a missing, truncated or foreign file. PolicySet keeps the weights as LibTorch
+// modules (what training updates).
 //
-// Evaluation (SPEC §7.1): actions are the TanhNormal mode. Sampling mode draws each agent's standard
-// normal noise once per step in beginStep(), so an agent's action depends only on its own row and index.
-// Every forward pass runs on a batch of all n agents with each agent at its own row (others zero), so a
-// row's arithmetic never depends on which agents share the pass: sequential and level-batched
-// propagation give bit-identical actions.
+// Acting: ActorDecisionPolicy and ActorPriorityPolicy copy the weights at construction and run the forward
+// pass of actor_forward.h (no LibTorch per step): the one forward pass of xpmarl-sumo, xpmarl-eval, the
+// Python module and the rollout collector. Evaluation (SPEC §7.1): actions are the TanhNormal mode. Sampling
+// mode draws each agent's standard normal noise once per step in beginStep() (LibTorch's generator, seeded), so
+// an agent's action depends only on its own row and index; a pass computes only the rows it is given, and a
+// row's arithmetic never depends on which rows share the pass, so sequential and level-batched propagation
+// give bit-identical actions.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -50,10 +53,10 @@ class PolicySet {
   std::unique_ptr<PolicyWeights> weights_;
 };
 
-class TorchDecisionPolicy final : public DecisionPolicy {
+class ActorDecisionPolicy final : public DecisionPolicy {
  public:
   // sample: draw actions (training); otherwise the mode (evaluation).
-  TorchDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed);
+  ActorDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed);
   int observationSize() const override;
   // Fixes this step's batch (n agents) and, when sampling, draws each agent's noise.
   void beginStep(int n_agents) override;
@@ -70,9 +73,9 @@ class TorchDecisionPolicy final : public DecisionPolicy {
   std::shared_ptr<State> state_;
 };
 
-class TorchPriorityPolicy final : public PriorityPolicy {
+class ActorPriorityPolicy final : public PriorityPolicy {
  public:
-  TorchPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed);  // throws if the set has none
+  ActorPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed);  // throws if the set has none
   int observationSize() const override;
   std::vector<double> scores(const ObservationBatch& observations) override;
   const std::vector<float>& latents() const;   // [n_agents] pre-tanh latents of the last scores

@@ -35,9 +35,9 @@ Inputs ring() {
 }
 
 Decision decide(PolicySet& set, ModelVariant v, bool zero_slots, const Inputs& in) {
-  TorchDecisionPolicy decision(set, false, decisionSeeds(3).decision);
-  std::unique_ptr<TorchPriorityPolicy> priority;
-  if (usesPriorityPolicy(v)) priority = std::make_unique<TorchPriorityPolicy>(set, false, decisionSeeds(3).priority);
+  ActorDecisionPolicy decision(set, false, decisionSeeds(3).decision);
+  std::unique_ptr<ActorPriorityPolicy> priority;
+  if (usesPriorityPolicy(v)) priority = std::make_unique<ActorPriorityPolicy>(set, false, decisionSeeds(3).priority);
   DecisionPipelineDef def;
   def.variant = v;
   def.zero_slots = zero_slots;
@@ -83,7 +83,7 @@ INSTANTIATE_TEST_SUITE_P(ModelsWithSlots, ZeroSlots,
 
 TEST(ZeroSlots, M2HasNoSlotsToZero) {
   PolicySet set = PolicySet::random(kObservationSize, false, 1);
-  TorchDecisionPolicy decision(set, false, 1);
+  ActorDecisionPolicy decision(set, false, 1);
   DecisionPipelineDef def;
   def.variant = ModelVariant::M2;
   def.zero_slots = true;

@@ -1,0 +1,148 @@
+#include "rl/actor_forward.h"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+
+namespace xpmarl {
+namespace {
+
+// y[r][o] = bias[o] + (fma chain over i of x[r][i] * w[i][o], from 0), for outputs o in [o_begin, out).
+void denseTail(const float* x, int rows, int in, int out, int o_begin, const float* w, const float* bias, float* y) {
+  for (int r = 0; r < rows; ++r)
+    for (int o = o_begin; o < out; ++o) {
+      float acc = 0.f;
+      for (int i = 0; i < in; ++i) acc = std::fma(x[r * in + i], w[i * out + o], acc);
+      y[r * out + o] = bias[o] + acc;
+    }
+}
+
+// The same numbers, eight outputs per vector: each lane runs the same fma chain as denseTail.
+// Returns the first output it left to denseTail.
+__attribute__((target("avx2,fma"))) int denseAvx2(const float* x, int rows, int in, int out, const float* w,
+                                                   const float* bias, float* y) {
+  const int blocks = out / 8;
+  for (int r = 0; r < rows; r += 2) {
+    const bool pair = r + 1 < rows;
+    const float* x0 = x + r * in;
+    const float* x1 = pair ? x0 + in : x0;
+    for (int b = 0; b < blocks;) {
+      if (b + 4 <= blocks) {  // 32 outputs of one or two rows: 8 accumulators
+        const int o = b * 8;
+        __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, c0 = a0, c1 = a0, c2 = a0, c3 = a0;
+        for (int i = 0; i < in; ++i) {
+          const float* wi = w + i * out + o;
+          const __m256 w0 = _mm256_loadu_ps(wi), w1 = _mm256_loadu_ps(wi + 8), w2 = _mm256_loadu_ps(wi + 16),
+                       w3 = _mm256_loadu_ps(wi + 24);
+          const __m256 u = _mm256_set1_ps(x0[i]), v = _mm256_set1_ps(x1[i]);
+          a0 = _mm256_fmadd_ps(u, w0, a0);
+          a1 = _mm256_fmadd_ps(u, w1, a1);
+          a2 = _mm256_fmadd_ps(u, w2, a2);
+          a3 = _mm256_fmadd_ps(u, w3, a3);
+          c0 = _mm256_fmadd_ps(v, w0, c0);
+          c1 = _mm256_fmadd_ps(v, w1, c1);
+          c2 = _mm256_fmadd_ps(v, w2, c2);
+          c3 = _mm256_fmadd_ps(v, w3, c3);
+        }
+        const float* bo = bias + o;
+        float* y0 = y + r * out + o;
+        _mm256_storeu_ps(y0, _mm256_add_ps(_mm256_loadu_ps(bo), a0));
+        _mm256_storeu_ps(y0 + 8, _mm256_add_ps(_mm256_loadu_ps(bo + 8), a1));
+        _mm256_storeu_ps(y0 + 16, _mm256_add_ps(_mm256_loadu_ps(bo + 16), a2));
+        _mm256_storeu_ps(y0 + 24, _mm256_add_ps(_mm256_loadu_ps(bo + 24), a3));
+        if (pair) {
+          float* y1 = y0 + out;
+          _mm256_storeu_ps(y1, _mm256_add_ps(_mm256_loadu_ps(bo), c0));
+          _mm256_storeu_ps(y1 + 8, _mm256_add_ps(_mm256_loadu_ps(bo + 8), c1));
+          _mm256_storeu_ps(y1 + 16, _mm256_add_ps(_mm256_loadu_ps(bo + 16), c2));
+          _mm256_storeu_ps(y1 + 24, _mm256_add_ps(_mm256_loadu_ps(bo + 24), c3));
+        }
+        b += 4;
+      } else {  // 8 outputs
+        const int o = b * 8;
+        __m256 a = _mm256_setzero_ps(), c = a;
+        for (int i = 0; i < in; ++i) {
+          const __m256 wv = _mm256_loadu_ps(w + i * out + o);
+          a = _mm256_fmadd_ps(_mm256_set1_ps(x0[i]), wv, a);
+          c = _mm256_fmadd_ps(_mm256_set1_ps(x1[i]), wv, c);
+        }
+        const __m256 bv = _mm256_loadu_ps(bias + o);
+        _mm256_storeu_ps(y + r * out + o, _mm256_add_ps(bv, a));
+        if (pair) _mm256_storeu_ps(y + (r + 1) * out + o, _mm256_add_ps(bv, c));
+        b += 1;
+      }
+    }
+  }
+  return blocks * 8;
+}
+
+bool cpuHasAvx2Fma() {
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+}
+
+void dense(bool vector_kernel, const float* x, int rows, int in, int out, const float* w, const float* bias,
+           float* y) {
+  const int done = vector_kernel ? denseAvx2(x, rows, in, out, w, bias, y) : 0;
+  if (done < out) denseTail(x, rows, in, out, done, w, bias, y);
+}
+
+}  // namespace
+
+ActorForward::ActorForward(const std::vector<std::pair<Eigen::MatrixXf, Eigen::VectorXf>>& layers,
+                           const NetworkConfig& config, ActorKernel kernel)
+    : vector_kernel_(kernel == ActorKernel::Fastest && cpuHasAvx2Fma()) {
+  if (layers.size() < 2) throw Error("actor: needs at least one hidden layer and an output layer");
+  for (std::size_t l = 0; l < layers.size(); ++l) {
+    const Eigen::MatrixXf& w = layers[l].first;
+    const Eigen::VectorXf& b = layers[l].second;
+    if (w.rows() != b.size() || (l > 0 && w.cols() != layers_.back().out))
+      throw Error("actor: layer " + std::to_string(l) + " has shape " + std::to_string(w.rows()) + " x " +
+                  std::to_string(w.cols()) + " with " + std::to_string(b.size()) + " biases, which does not chain");
+    Layer L;
+    L.in = static_cast<int>(w.cols());
+    L.out = static_cast<int>(w.rows());
+    L.weight_t.resize(static_cast<std::size_t>(L.in) * L.out);
+    for (int i = 0; i < L.in; ++i)
+      for (int o = 0; o < L.out; ++o) L.weight_t[static_cast<std::size_t>(i) * L.out + o] = w(o, i);
+    L.bias.assign(b.data(), b.data() + b.size());
+    widest_ = std::max(widest_, L.out);
+    layers_.push_back(std::move(L));
+  }
+  if (layers_.back().out % 2 != 0) throw Error("actor: the output layer needs 2 x action_dim outputs");
+  obs_dim_ = layers_.front().in;
+  action_dim_ = layers_.back().out / 2;
+  scale_shift_ = static_cast<float>(std::log(std::expm1(config.scale_bias_softplus - config.scale_offset)));
+  scale_offset_ = static_cast<float>(config.scale_offset);
+  scale_min_ = static_cast<float>(config.scale_min);
+}
+
+void ActorForward::forward(const float* obs, int rows, float* loc, float* scale) const {
+  if (rows <= 0) return;
+  std::vector<float> a(static_cast<std::size_t>(rows) * widest_), b(a.size());
+  const float* x = obs;
+  for (std::size_t l = 0; l < layers_.size(); ++l) {
+    const Layer& L = layers_[l];
+    dense(vector_kernel_, x, rows, L.in, L.out, L.weight_t.data(), L.bias.data(), b.data());
+    if (l + 1 < layers_.size()) {
+      Eigen::Map<Eigen::ArrayXf> h(b.data(), static_cast<Eigen::Index>(rows) * L.out);
+      h = h.tanh();
+    }
+    std::swap(a, b);
+    x = a.data();
+  }
+  const int d = action_dim_;
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < d; ++k) {
+      loc[r * d + k] = x[r * 2 * d + k];
+      const float raw = x[r * 2 * d + d + k] + scale_shift_;
+      const float softplus = raw > 20.f ? raw : std::log1p(std::exp(raw));  // torch's softplus, threshold 20
+      scale[r * d + k] = std::max(softplus + scale_offset_, scale_min_);
+    }
+}
+
+}  // namespace xpmarl
