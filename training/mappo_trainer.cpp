@@ -214,6 +214,7 @@ struct MappoTrainer::Impl {
       const at::Tensor ratio =
           (dist.logProbOfLatent(d.z_rollout.index_select(0, idx)) - d.logp_rollout.index_select(0, idx)).exp();
       acc.first_ratio_deviation = (ratio - 1).abs().max().item<double>();
+      acc.scale = p.scale.mean().item<double>();
     }
     const at::Tensor logp = dist.logProbOfLatent(d.z.index_select(0, idx));
     const at::Tensor entropy = dist.entropyEstimateFromNoise(entropy_noise);
@@ -333,7 +334,8 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
     }
   }
   if (steps == 0)  // ppo.epochs 0: collect only
-    stats.decision.first_ratio_deviation = stats.priority.first_ratio_deviation = std::nan("");
+    stats.decision.first_ratio_deviation = stats.priority.first_ratio_deviation = stats.decision.scale =
+        stats.priority.scale = std::nan("");
   for (StageStats* s : {&stats.decision, &stats.priority}) {
     if (steps == 0) break;
     s->objective /= steps;
@@ -341,6 +343,7 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
     s->entropy /= steps;
     s->grad_norm /= steps;
   }
+  if (!usesPriorityPolicy(m.config.variant())) stats.priority.scale = std::nan("");  // no priority actor
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }

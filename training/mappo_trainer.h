@@ -36,6 +36,8 @@ struct StageStats {
   // log-probabilities the rollout's policy computed: 0 up to float rounding when the update re-evaluates the
   // observations (slots included) and latents the rollout acted on. NaN with ppo.epochs 0.
   double first_ratio_deviation = 0;
+  // The actor's mean pre-tanh standard deviation (TanhNormal scale) over that minibatch: the rollout's policy.
+  double scale = 0;
 };
 
 struct UpdateStats {

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -37,7 +39,8 @@ const char* kCsvHeader =
     "agent_agent_endings,agent_lane_endings,agent_vehicle_endings,fragments_per_scenario,background_vehicles,"
     "decision_objective,decision_critic,decision_entropy,decision_grad_norm,"
     "priority_objective,priority_critic,priority_entropy,priority_grad_norm,"
-    "decision_lr,priority_lr,decision_first_ratio_deviation,priority_first_ratio_deviation,rollout_seconds,update_seconds,seconds,frames_per_second";
+    "decision_lr,priority_lr,decision_first_ratio_deviation,priority_first_ratio_deviation,rollout_seconds,update_seconds,seconds,frames_per_second,"
+    "decision_scale,priority_scale,priority_score_spread,rank_changes";
 
 struct Best {
   double reward = -std::numeric_limits<double>::infinity();
@@ -51,7 +54,49 @@ struct BatchStats {
   std::vector<int> fragments_per_scenario;                     // by mixture member
   double background = 0;                                       // SUMO-driven vehicles per fragment (mean)
   double mean_reward_inside = 0;  // episodes that ended inside their fragment only (biased short: not selected on)
+  // M1/M5 (NaN otherwise): the standard deviation of the sampled priority scores across a step's agents, mean
+  // over steps; and the share of steps whose rank order differs from the step before (within an episode).
+  double score_spread = std::nan(""), rank_changes = std::nan("");
 };
+
+// The agents in rank order (scores descending) of one step of a fragment's priority latents.
+std::vector<int> rankOf(const Fragment& f, int t) {
+  std::vector<int> order(static_cast<std::size_t>(f.agents));
+  std::iota(order.begin(), order.end(), 0);
+  const float* z = &f.priority_z[static_cast<std::size_t>(t) * f.agents];
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return z[a] > z[b]; });  // tanh is monotone
+  return order;
+}
+
+void summarisePriorities(const std::vector<Fragment>& batch, BatchStats& s) {
+  double spread = 0;
+  long steps = 0, compared = 0, changed = 0;
+  for (const Fragment& f : batch) {
+    if (!f.has_priority || f.agents < 1) continue;
+    std::vector<int> previous;
+    for (int t = 0; t < f.steps; ++t) {
+      double mean = 0, sq = 0;
+      for (int a = 0; a < f.agents; ++a) mean += std::tanh(f.priority_z[static_cast<std::size_t>(t) * f.agents + a]);
+      mean /= f.agents;
+      for (int a = 0; a < f.agents; ++a) {
+        const double d = std::tanh(f.priority_z[static_cast<std::size_t>(t) * f.agents + a]) - mean;
+        sq += d * d;
+      }
+      spread += std::sqrt(sq / f.agents);
+      ++steps;
+      std::vector<int> rank = rankOf(f, t);
+      const bool continues = t > 0 && !f.terminated[static_cast<std::size_t>(t - 1)] &&
+                             !f.truncated[static_cast<std::size_t>(t - 1)];
+      if (continues) {
+        ++compared;
+        changed += rank != previous;
+      }
+      previous = std::move(rank);
+    }
+  }
+  if (steps > 0) s.score_spread = spread / static_cast<double>(steps);
+  if (compared > 0) s.rank_changes = static_cast<double>(changed) / static_cast<double>(compared);
+}
 
 BatchStats summarise(const std::vector<Fragment>& batch, std::size_t members) {
   BatchStats s;
@@ -86,6 +131,7 @@ BatchStats summarise(const std::vector<Fragment>& batch, std::size_t members) {
     s.mean_length /= s.episodes;
   }
   if (inside > 0) s.mean_reward_inside /= inside;
+  summarisePriorities(batch, s);
   return s;
 }
 
@@ -201,9 +247,14 @@ class Run {
     std::string line, kept;
     std::getline(in, line);
     kept = std::string(kCsvHeader) + "\n";
+    // Rows of a version with fewer columns (new ones are appended at the end) get empty fields for them.
+    const long columns = std::count(kCsvHeader, kCsvHeader + std::strlen(kCsvHeader), ',');
     while (std::getline(in, line)) {
       if (line.empty()) continue;
-      if (std::stoll(line.substr(0, line.find(','))) < trainer_.iteration()) kept += line + "\n";
+      if (std::stoll(line.substr(0, line.find(','))) >= trainer_.iteration()) continue;
+      const long have = std::count(line.begin(), line.end(), ',');
+      if (have > columns) throw Error("cannot resume '" + opt_.out_dir + "': train.csv has more columns than this version writes");
+      kept += line + std::string(static_cast<std::size_t>(columns - have), ',') + "\n";
     }
     writeFileAtomically(path("train.csv"), kept);
     // Record the resume (a different thread count can change the arithmetic from here on).
@@ -275,7 +326,8 @@ class Run {
           << u.priority.objective << "," << u.priority.critic << "," << u.priority.entropy << ","
           << u.priority.grad_norm << "," << lr_d << "," << lr_p << ","
           << u.decision.first_ratio_deviation << "," << u.priority.first_ratio_deviation << "," << rollout_s << "," << u.seconds << ","
-          << iter_s << "," << fps << "\n";
+          << iter_s << "," << fps << "," << u.decision.scale << "," << u.priority.scale << "," << st.score_spread
+          << "," << st.rank_changes << "\n";
       csv.flush();
       if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
       std::ostringstream detail;

@@ -26,21 +26,11 @@ using xpmarl::test::runTrain;
 
 namespace fs = std::filesystem;
 
-
-// Rows of train.csv as column name -> value, without the 4 timing columns.
+// Rows of train.csv without the 4 timing columns; the header goes to *header.
 std::vector<std::vector<std::string>> rows(const fs::path& csv, std::vector<std::string>* header) {
-  std::ifstream in(csv);
-  std::vector<std::vector<std::string>> out;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-    cells.resize(cells.size() - 4);
-    if (header->empty())
-      *header = cells;
-    else
-      out.push_back(cells);
-  }
+  std::vector<std::vector<std::string>> out = xpmarl::test::learningCells(csv);
+  *header = out.front();
+  out.erase(out.begin());
   return out;
 }
 
@@ -104,6 +94,15 @@ TEST(TrainMixture, FragmentsOfSeveralScenariosWithSumoTrafficInOneIteration) {
     mixed_iteration |= members >= 2 && cpm > 0 && grid > 0;
     av_endings += std::stod(r[av]);
     EXPECT_GT(std::stod(r[background]), 0.0);
+  }
+  // The rollout diagnostics of an M1 run: both actors' scales, the priority scores' spread, rank changes.
+  for (const auto& r : lr) {
+    EXPECT_GT(std::stod(r[column(header, "decision_scale")]), 0.0);
+    EXPECT_GT(std::stod(r[column(header, "priority_scale")]), 0.0);
+    const double spread = std::stod(r[column(header, "priority_score_spread")]);
+    EXPECT_TRUE(spread > 0.0 && spread < 1.0) << spread;
+    const double changes = std::stod(r[column(header, "rank_changes")]);
+    EXPECT_TRUE(changes >= 0.0 && changes <= 1.0) << changes;
   }
   EXPECT_TRUE(mixed_iteration) << "no iteration with fragments of the CPM intersection and the generated grid";
   EXPECT_GT(av_endings, 0.0) << "no episode ended by a SUMO-driven vehicle: the traffic is not in the fragments";

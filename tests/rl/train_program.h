@@ -44,14 +44,35 @@ inline pid_t startProgram(std::vector<std::string> argv, const std::filesystem::
   return pid;
 }
 
-// train.csv without its 4 timing columns (rollout_seconds, update_seconds, seconds, frames_per_second).
-inline std::vector<std::string> learningColumns(const std::filesystem::path& csv) {
+// train.csv's cells, row by row (the header first), without its 4 timing columns (rollout_seconds,
+// update_seconds, seconds, frames_per_second), found by name.
+inline std::vector<std::vector<std::string>> learningCells(const std::filesystem::path& csv) {
   std::ifstream in(csv);
-  std::vector<std::string> rows;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<bool> timing;
   for (std::string line; std::getline(in, line);) {
-    std::size_t cut = line.size();
-    for (int k = 0; k < 4 && cut != std::string::npos; ++k) cut = line.rfind(',', cut - 1);
-    rows.push_back(line.substr(0, cut));
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    if (timing.empty())
+      for (const std::string& c : cells)
+        timing.push_back(c == "rollout_seconds" || c == "update_seconds" || c == "seconds" || c == "frames_per_second");
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (i >= timing.size() || !timing[i]) kept.push_back(cells[i]);
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+// The same rows joined again with commas.
+inline std::vector<std::string> learningColumns(const std::filesystem::path& csv) {
+  std::vector<std::string> rows;
+  for (const auto& cells : learningCells(csv)) {
+    std::string row;
+    for (std::size_t i = 0; i < cells.size(); ++i) row += (i ? "," : "") + cells[i];
+    rows.push_back(row);
   }
   return rows;
 }
