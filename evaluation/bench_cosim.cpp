@@ -7,7 +7,8 @@
 //   4. --scale-cavs CAVs under M1 (--scale-policy, level-batched decisions) + --scale-vehicles SUMO-driven
 //      vehicles (--background) on that network;
 //   5. bare SUMO with cavs + vehicles SUMO-driven vehicles on the scenario's routes, through the same bridge.
-// Each case reports steps/s and ms per step; the scale rows also the vehicles actually driving.
+// Each case reports steps/s, ms per step and its cost against its bare-SUMO case (1-2 against 3, 4 against 5:
+// "x bare SUMO", the ratio issue 17 sets targets for); the scale rows also the vehicles actually driving.
 // usage: xpmarl-bench-cosim [--net-dir DIR] [--steps N] [--scale-scenario FILE ...] [--metrics-output FILE]
 #include <chrono>
 #include <cstdio>
@@ -126,7 +127,9 @@ int benchmark(int argc, char** argv) {
       ->check(xpmarl::outputFile());
   if (!xpmarl::parseArguments(app, argc, argv, std::cout)) return 0;
   std::vector<Measured> rows;
+  std::vector<std::size_t> bare_of;  // per row: the bare-SUMO row it is compared with
   if (!cpm_off) {
+    bare_of.insert(bare_of.end(), {2, 2, 2});
     rows.push_back(coSimulation("co-simulation, CAVs on the intersection routes", dir, "cpm_intersection.rou.xml", 4, steps));
     rows.push_back(coSimulation("co-simulation, CAVs on the loop routes", dir, "cpm_loops.rou.xml", 15, steps));
     rows.push_back(bareSumo("bare SUMO, 15 SUMO-driven vehicles on the loops", dir + "/cpm.net.xml",
@@ -136,20 +139,25 @@ int benchmark(int argc, char** argv) {
     xpmarl::RunConfig files;
     files.scenario = scale_scenario;
     xpmarl::resolveScenario(files);
+    bare_of.insert(bare_of.end(), {rows.size() + 1, rows.size() + 1});
     rows.push_back(scaleCoSimulation(scale_scenario, scale_cavs, scale_vehicles, scale_policy, scale_steps));
     rows.push_back(bareSumo("bare SUMO, the same number of SUMO-driven vehicles", files.net, files.routes,
                             files.additional, scale_cavs + scale_vehicles, scale_steps));
   }
   nlohmann::json j = nlohmann::json::array();
-  std::printf("%-48s %7s %7s %10s %9s %14s %10s\n", "case", "agents", "steps", "steps/s", "ms/step", "agent-steps/s",
-              "vehicles");
-  for (const Measured& m : rows) {
+  std::printf("%-48s %7s %7s %10s %9s %14s %10s %12s\n", "case", "agents", "steps", "steps/s", "ms/step",
+              "agent-steps/s", "vehicles", "x bare SUMO");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Measured& m = rows[i];
+    const Measured& bare = rows[bare_of[i]];
     const double rate = m.steps / m.seconds;
-    std::printf("%-48s %7d %7d %10.1f %9.2f %14.0f %10.1f\n", m.name.c_str(), m.agents, m.steps, rate, 1000 / rate,
-                rate * m.agents, m.vehicles);
+    // The cost of a step against the bare SUMO step it is compared with (1 for the bare rows themselves).
+    const double ratio = (m.seconds / m.steps) / (bare.seconds / bare.steps);
+    std::printf("%-48s %7d %7d %10.1f %9.2f %14.0f %10.1f %12.2f\n", m.name.c_str(), m.agents, m.steps, rate,
+                1000 / rate, rate * m.agents, m.vehicles, ratio);
     j.push_back({{"case", m.name}, {"agents", m.agents}, {"steps", m.steps}, {"seconds", m.seconds},
                  {"steps_per_s", rate}, {"ms_per_step", 1000 / rate}, {"agent_steps_per_s", rate * m.agents},
-                 {"sumo_vehicles_mean", m.vehicles}});
+                 {"sumo_vehicles_mean", m.vehicles}, {"times_bare_sumo", ratio}});
   }
   if (!metrics_output.empty()) xpmarl::writeFileAtomically(metrics_output, j.dump(2) + "\n");
   return 0;
