@@ -11,19 +11,18 @@
 namespace xpmarl {
 namespace {
 
-// y[r][o] = bias[o] + (fma chain over i of x[r][i] * w[i][o], from 0), for outputs o in [o_begin, out).
-void denseTail(const float* x, int rows, int in, int out, int o_begin, const float* w, const float* bias, float* y) {
+// y[r][o] = bias[o] + (fma chain over i of x[r][i] * w[i][o], from 0): the portable kernel.
+void densePortable(const float* x, int rows, int in, int out, const float* w, const float* bias, float* y) {
   for (int r = 0; r < rows; ++r)
-    for (int o = o_begin; o < out; ++o) {
+    for (int o = 0; o < out; ++o) {
       float acc = 0.f;
       for (int i = 0; i < in; ++i) acc = std::fma(x[r * in + i], w[i * out + o], acc);
       y[r * out + o] = bias[o] + acc;
     }
 }
 
-// The same numbers, eight outputs per vector: each lane runs the same fma chain as denseTail.
-// Returns the first output it left to denseTail.
-__attribute__((target("avx2,fma"))) int denseAvx2(const float* x, int rows, int in, int out, const float* w,
+// The same numbers, eight outputs per vector: each lane runs the same fma chain as densePortable.
+__attribute__((target("avx2,fma"))) void denseAvx2(const float* x, int rows, int in, int out, const float* w,
                                                    const float* bias, float* y) {
   const int blocks = out / 8;
   for (int r = 0; r < rows; r += 2) {
@@ -77,7 +76,24 @@ __attribute__((target("avx2,fma"))) int denseAvx2(const float* x, int rows, int 
       }
     }
   }
-  return blocks * 8;
+  // The outputs past the last block of 8 (the output layer's 4 or 2): scalar fused multiply-adds inline (the same
+  // bits as std::fma), two rows at a time so that their chains overlap.
+  const int done = blocks * 8;
+  for (int r = 0; r < rows; r += 2) {
+    const bool pair = r + 1 < rows;
+    const float* x0 = x + r * in;
+    const float* x1 = pair ? x0 + in : x0;
+    for (int o = done; o < out; ++o) {
+      __m128 a = _mm_setzero_ps(), c = a;
+      for (int i = 0; i < in; ++i) {
+        const __m128 wv = _mm_set_ss(w[i * out + o]);
+        a = _mm_fmadd_ss(_mm_set_ss(x0[i]), wv, a);
+        c = _mm_fmadd_ss(_mm_set_ss(x1[i]), wv, c);
+      }
+      y[r * out + o] = bias[o] + _mm_cvtss_f32(a);
+      if (pair) y[(r + 1) * out + o] = bias[o] + _mm_cvtss_f32(c);
+    }
+  }
 }
 
 bool cpuHasAvx2Fma() {
@@ -87,8 +103,10 @@ bool cpuHasAvx2Fma() {
 
 void dense(bool vector_kernel, const float* x, int rows, int in, int out, const float* w, const float* bias,
            float* y) {
-  const int done = vector_kernel ? denseAvx2(x, rows, in, out, w, bias, y) : 0;
-  if (done < out) denseTail(x, rows, in, out, done, w, bias, y);
+  if (vector_kernel)
+    denseAvx2(x, rows, in, out, w, bias, y);
+  else
+    densePortable(x, rows, in, out, w, bias, y);
 }
 
 }  // namespace
