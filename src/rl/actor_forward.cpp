@@ -30,7 +30,27 @@ __attribute__((target("avx2,fma"))) void denseAvx2(const float* x, int rows, int
     const float* x0 = x + r * in;
     const float* x1 = pair ? x0 + in : x0;
     for (int b = 0; b < blocks;) {
-      if (b + 4 <= blocks) {  // 32 outputs of one or two rows: 8 accumulators
+      if (!pair && b + 8 <= blocks) {  // 64 outputs of a single row: 8 accumulators, as many chains as a pair's
+        const int o = b * 8;
+        __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0;
+        for (int i = 0; i < in; ++i) {
+          const float* wi = w + i * out + o;
+          const __m256 u = _mm256_set1_ps(x0[i]);
+          a0 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi), a0);
+          a1 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi + 8), a1);
+          a2 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi + 16), a2);
+          a3 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi + 24), a3);
+          a4 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi + 32), a4);
+          a5 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi + 40), a5);
+          a6 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi + 48), a6);
+          a7 = _mm256_fmadd_ps(u, _mm256_loadu_ps(wi + 56), a7);
+        }
+        const float* bo = bias + o;
+        float* y0 = y + r * out + o;
+        const __m256 acc[8] = {a0, a1, a2, a3, a4, a5, a6, a7};
+        for (int k = 0; k < 8; ++k) _mm256_storeu_ps(y0 + 8 * k, _mm256_add_ps(_mm256_loadu_ps(bo + 8 * k), acc[k]));
+        b += 8;
+      } else if (b + 4 <= blocks) {  // 32 outputs of one or two rows: 8 accumulators
         const int o = b * 8;
         __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0, c0 = a0, c1 = a0, c2 = a0, c3 = a0;
         for (int i = 0; i < in; ++i) {
