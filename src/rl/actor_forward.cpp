@@ -159,9 +159,15 @@ ActorForward::ActorForward(const std::vector<std::pair<Eigen::MatrixXf, Eigen::V
   scale_min_ = static_cast<float>(config.scale_min);
 }
 
-void ActorForward::forward(const float* obs, int rows, float* loc, float* scale) const {
+void ActorForward::forward(const float* obs, int rows, float* loc, float* scale) {
   if (rows <= 0) return;
-  std::vector<float> a(static_cast<std::size_t>(rows) * widest_), b(a.size());
+  const std::size_t need = static_cast<std::size_t>(rows) * widest_;
+  if (scratch_a_.size() < need) {
+    scratch_a_.resize(need);
+    scratch_b_.resize(need);
+  }
+  std::vector<float>& a = scratch_a_;
+  std::vector<float>& b = scratch_b_;
   const float* x = obs;
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Layer& L = layers_[l];

@@ -34,7 +34,8 @@ class ActorForward {
   int actionDim() const { return action_dim_; }
 
   // rows observations of obsDim() floats each (row-major) -> loc and scale, [rows x actionDim()] row-major.
-  void forward(const float* obs, int rows, float* loc, float* scale) const;
+  // Reuses its scratch buffers: one caller at a time.
+  void forward(const float* obs, int rows, float* loc, float* scale);
 
  private:
   struct Layer {
@@ -45,6 +46,7 @@ class ActorForward {
   std::vector<Layer> layers_;
   bool vector_kernel_ = false;
   int obs_dim_ = 0, action_dim_ = 0, widest_ = 0;
+  std::vector<float> scratch_a_, scratch_b_;  // a pass's layer outputs, [rows x widest_]
   float scale_shift_ = 0, scale_offset_ = 0, scale_min_ = 0;
 };
 

@@ -102,8 +102,8 @@ TEST(RuntimeActor, SampledLatentsAndLogProbsAgreeWithLibTorchs) {
 TEST(RuntimeActor, VectorAndPortableKernelsGiveTheSameBits) {
   PolicySet set = PolicySet::load(XPMARL_SOURCE_DIR "/models/m1.pt");
   for (const ActorNet& actor : {set.weights().decision, set.weights().priority}) {
-    const ActorForward fast = actorForward(actor, ActorKernel::Fastest);
-    const ActorForward portable = actorForward(actor, ActorKernel::Portable);
+    ActorForward fast = actorForward(actor, ActorKernel::Fastest);
+    ActorForward portable = actorForward(actor, ActorKernel::Portable);
     const int rows = 7, d = fast.actionDim();
     const ObservationBatch obs = randomObservations(rows, fast.obsDim(), 3);
     std::vector<float> x(obs.data(), obs.data() + obs.size());  // row-major doubles -> floats
@@ -117,7 +117,7 @@ TEST(RuntimeActor, VectorAndPortableKernelsGiveTheSameBits) {
 
 TEST(RuntimeActor, ARowsResultDoesNotDependOnTheRowsBesideIt) {
   PolicySet set = PolicySet::load(XPMARL_SOURCE_DIR "/models/m1.pt");
-  const ActorForward actor = actorForward(set.weights().decision);
+  ActorForward actor = actorForward(set.weights().decision);
   const int rows = 9, w = actor.obsDim();
   const ObservationBatch obs = randomObservations(rows, w, 4);
   std::vector<float> x(obs.data(), obs.data() + obs.size());
