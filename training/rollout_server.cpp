@@ -240,17 +240,21 @@ struct RolloutServer::Impl {
     children.insert(pid);
   }
 
+  // A worker we started has ended with `status` (reaped): say how, and start another.
+  void replace(pid_t pid, int status) {
+    children.erase(pid);
+    std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                          : "exited with status " + std::to_string(WEXITSTATUS(status));
+    say("worker pid " + std::to_string(pid) + " " + how + "; starting a new one");
+    ++restarts;
+    ++restarts_without_progress;
+    spawn();
+  }
+
   void reap() {
     for (pid_t pid : std::set<pid_t>(children)) {
       int status = 0;
-      if (::waitpid(pid, &status, WNOHANG) != pid) continue;
-      children.erase(pid);
-      std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
-                                            : "exited with status " + std::to_string(WEXITSTATUS(status));
-      say("worker pid " + std::to_string(pid) + " " + how + "; starting a new one");
-      ++restarts;
-      ++restarts_without_progress;
-      spawn();
+      if (::waitpid(pid, &status, WNOHANG) == pid) replace(pid, status);
     }
     conns.erase(std::remove_if(conns.begin(), conns.end(), [](const ConnPtr& c) { return !c->open; }), conns.end());
   }
@@ -267,8 +271,9 @@ struct RolloutServer::Impl {
       }
   }
 
-  // A connection that has held its task too long is dropped; a worker we started is killed, so reap()
-  // restarts it (a stopped or hung process cannot be trusted to recover by itself).
+  // A connection that has held its task too long is dropped; a worker we started is killed and replaced at
+  // once (a stopped or hung process cannot be trusted to recover by itself; SIGKILL ends even a stopped one, so
+  // the wait is short).
   void expireTasks() {
     if (!active) return;
     const auto now = std::chrono::steady_clock::now();
@@ -279,7 +284,10 @@ struct RolloutServer::Impl {
       std::ostringstream reason;
       reason << "no fragment within the task timeout of " << def.task_timeout_seconds << " s";
       close(c, reason.str());
-      if (pid > 0 && children.count(pid)) ::kill(pid, SIGKILL);
+      if (pid > 0 && children.count(pid) && ::kill(pid, SIGKILL) == 0) {
+        int status = 0;
+        if (::waitpid(pid, &status, 0) == pid) replace(pid, status);
+      }
     }
   }
 
