@@ -202,6 +202,12 @@ std::string backgroundShortfall(const RunResult& r) {
   return buf;
 }
 
+nlohmann::json toJson(const RunFailure& f) { return {{"step", f.step}, {"message", f.message}}; }
+
+RunFailure runFailureFromJson(const nlohmann::json& j) {
+  return {j.at("step").get<int>(), j.at("message").get<std::string>()};
+}
+
 nlohmann::json toJson(const RunResult& r) {
   nlohmann::json j{{"agents", r.config.agents},
                    {"controller", r.controller},
@@ -215,8 +221,7 @@ nlohmann::json toJson(const RunResult& r) {
                    {"seed", r.config.seed},
                    {"wall_seconds", r.wall_seconds},
                    {"complete", !r.failure},
-                   {"failure", r.failure ? nlohmann::json{{"step", r.failure->step}, {"message", r.failure->message}}
-                                         : nlohmann::json(nullptr)},
+                   {"failure", r.failure ? toJson(*r.failure) : nlohmann::json(nullptr)},
                    {"config", toJson(r.config)}};
   for (const RunValueDef& d : runValueDefs()) {
     const double v = d.of(r);

@@ -65,6 +65,9 @@ std::string backgroundShortfall(const RunResult& result);
 // (errors while SUMO loads or the outputs open are plain Errors: nothing has run).
 RunResult runSession(const RunConfig& config, Controller& controller, std::ostream* progress);
 nlohmann::json toJson(const RunResult& result);
+// {"step", "message"}: how a failed run's failure reads in every JSON that carries it.
+nlohmann::json toJson(const RunFailure& failure);
+RunFailure runFailureFromJson(const nlohmann::json& j);  // throws nlohmann::json::exception for a malformed one
 // The environment of a run (resolveScenario, then the co-simulation settings: SUMO connection, outputs,
 // background traffic, dynamics): what runSession drives and what the Python module steps. Fills config as
 // resolveScenario does.

@@ -82,8 +82,7 @@ nlohmann::json toJson(const EvalRun& run) {
   for (std::size_t k = 0; k < runValueDefs().size(); ++k) values[runValueDefs()[k].key] = run.values.at(k);
   return {{"controller", run.controller},
           {"learned_policy", run.learned_policy},
-          {"failure", run.failure ? nlohmann::json{{"step", run.failure->step}, {"message", run.failure->message}}
-                                  : nlohmann::json(nullptr)},
+          {"failure", run.failure ? toJson(*run.failure) : nlohmann::json(nullptr)},
           {"values", values}};
 }
 
@@ -93,7 +92,7 @@ EvalRun evalRunFromJson(const nlohmann::json& j) {
     run.controller = j.at("controller").get<std::string>();
     run.learned_policy = j.at("learned_policy").get<bool>();
     if (!j.at("failure").is_null())
-      run.failure = RunFailure{j.at("failure").at("step").get<int>(), j.at("failure").at("message").get<std::string>()};
+      run.failure = runFailureFromJson(j.at("failure"));
     for (const RunValueDef& d : runValueDefs()) run.values.push_back(j.at("values").at(d.key).get<double>());
     return run;
   } catch (const nlohmann::json::exception& e) {
@@ -174,7 +173,9 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<E
     for (std::size_t seed = 0; seed < runs.size(); ++seed) {
       const EvalRun& r = runs[seed];
       if (r.failure) {
-        failed.push_back({{"seed", seed}, {"step", r.failure->step}, {"message", r.failure->message}});
+        nlohmann::json entry = toJson(*r.failure);
+        entry["seed"] = seed;
+        failed.push_back(entry);
         continue;
       }
       nlohmann::json row{{"seed", seed}};

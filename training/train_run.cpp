@@ -12,7 +12,6 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -27,6 +26,7 @@
 #include "rl/torch_policy.h"
 #include "rollout_server.h"
 #include "scenario_pool.h"
+#include "xp/priority_ranker.h"
 
 namespace fs = std::filesystem;
 
@@ -59,32 +59,23 @@ struct BatchStats {
   double score_spread = std::nan(""), rank_changes = std::nan("");
 };
 
-// The agents in rank order (scores descending) of one step of a fragment's priority latents.
-std::vector<int> rankOf(const Fragment& f, int t) {
-  std::vector<int> order(static_cast<std::size_t>(f.agents));
-  std::iota(order.begin(), order.end(), 0);
-  const float* z = &f.priority_z[static_cast<std::size_t>(t) * f.agents];
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return z[a] > z[b]; });  // tanh is monotone
-  return order;
-}
-
 void summarisePriorities(const std::vector<Fragment>& batch, BatchStats& s) {
   double spread = 0;
   long steps = 0, compared = 0, changed = 0;
   for (const Fragment& f : batch) {
     if (!f.has_priority || f.agents < 1) continue;
     std::vector<int> previous;
+    std::vector<double> scores(static_cast<std::size_t>(f.agents));
     for (int t = 0; t < f.steps; ++t) {
       double mean = 0, sq = 0;
-      for (int a = 0; a < f.agents; ++a) mean += std::tanh(f.priority_z[static_cast<std::size_t>(t) * f.agents + a]);
-      mean /= f.agents;
       for (int a = 0; a < f.agents; ++a) {
-        const double d = std::tanh(f.priority_z[static_cast<std::size_t>(t) * f.agents + a]) - mean;
-        sq += d * d;
+        scores[a] = std::tanh(f.priority_z[static_cast<std::size_t>(t) * f.agents + a]);  // the score box (-1, 1)
+        mean += scores[a] / f.agents;
       }
+      for (double v : scores) sq += (v - mean) * (v - mean);
       spread += std::sqrt(sq / f.agents);
       ++steps;
-      std::vector<int> rank = rankOf(f, t);
+      std::vector<int> rank = rankByPriority(scores);
       const bool continues = t > 0 && !f.terminated[static_cast<std::size_t>(t - 1)] &&
                              !f.truncated[static_cast<std::size_t>(t - 1)];
       if (continues) {
