@@ -10,13 +10,13 @@
 // Each case reports steps/s, ms per step and its cost against its bare-SUMO case (1-2 against 3, 4 against 5:
 // "x bare SUMO", the ratio issue 17 sets targets for); the scale rows also the vehicles actually driving.
 // usage: xpmarl-bench-cosim [--net-dir DIR] [--steps N] [--scale-scenario FILE ...] [--metrics-output FILE]
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "bench_bare_sumo.h"
 #include "cli.h"
 #include "io/atomic_file.h"
 #include "learned_controllers.h"
@@ -48,33 +48,10 @@ Measured coSimulation(const std::string& name, const std::string& dir, const std
   return {name, agents, steps, r.wall_seconds};
 }
 
-// Bare SUMO through the bridge: `vehicles` SUMO-driven vehicles on the loaded named routes, topped up as they
-// arrive; only SUMO steps are timed.
 Measured bareSumo(const std::string& name, const std::string& net, const std::vector<std::string>& routes_files,
                   const std::vector<std::string>& additional, int vehicles, int steps) {
-  xpmarl::SumoConnectionDef def;
-  def.net_file = net;
-  def.route_files = routes_files;
-  def.additional_files = additional;
-  auto sumo = xpmarl::SumoBridge::open(def);
-  std::vector<std::string> routes = sumo->routeIds();
-  int serial = 0;
-  auto add = [&] {
-    sumo->addVehicle("bg" + std::to_string(serial), routes[serial % routes.size()], "cpm_lab", "random_free", 0.0);
-    ++serial;
-  };
-  for (int i = 0; i < vehicles; ++i) add();
-  double driving = 0;
-  auto t0 = std::chrono::steady_clock::now();
-  for (int t = 0; t < steps; ++t) {
-    sumo->step();
-    // Keep the count: a vehicle at the end of its route is replaced at once.
-    for (std::size_t k = sumo->arrivedIds().size(); k > 0; --k) add();
-    driving += static_cast<double>(sumo->vehicleIds().size());
-  }
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  sumo->close();
-  return {name, vehicles, steps, s, driving / steps};
+  const xpmarl::BareSumoRun r = xpmarl::runBareSumo(net, routes_files, additional, vehicles, steps);
+  return {name, vehicles, steps, r.seconds, r.vehicles_mean};
 }
 
 // The scale case: CAVs under M1 with level-batched decisions, plus SUMO-driven --background vehicles.

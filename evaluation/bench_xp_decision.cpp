@@ -7,8 +7,10 @@
 // (one pass per dependency level), for comparison opponent modelling (M3, two passes of all agents), and M2
 // (plain MAPPO: one decision pass of all agents on 32 values, no priorities).
 // It also reports the largest difference between level-batched and sequential actions on the same inputs
-// (0 expected: a row's arithmetic does not depend on the rows that share its pass).
-// usage: xpmarl-bench-xp [--steps N] [--seed S] [--metrics-output FILE]
+// (0 expected: a row's arithmetic does not depend on the rows that share its pass). Beside them it measures a
+// bare SUMO step of 15 SUMO-driven vehicles on the CPM loops (bench_bare_sumo.h) and prints each 15-agent
+// decision against it ("x bare SUMO step", the ratio issue 17 sets a target for).
+// usage: xpmarl-bench-xp [--steps N] [--seed S] [--net-dir DIR] [--sumo-steps N] [--metrics-output FILE]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,6 +23,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "bench_bare_sumo.h"
 #include "cli.h"
 #include "io/atomic_file.h"
 #include "rl/torch_policy.h"
@@ -154,6 +157,15 @@ int benchmark(int argc, char** argv) {
   app.add_option("--seed", seed, "seed of the networks and the random inputs, 0 .. 2^64-1")
       ->type_name("N")
       ->transform(xpmarl::unsignedInteger());
+  std::string dir = XPMARL_DEFAULT_NET_DIR;
+  int sumo_steps = 4000;
+  app.add_option("--net-dir", dir, "directory of cpm.net.xml, cpm_loops.rou.xml and cpm_vtypes.add.xml (the bare "
+                                   "SUMO step)")
+      ->type_name("DIR")
+      ->check(xpmarl::existingDirectory());
+  app.add_option("--sumo-steps", sumo_steps, "timed steps of the bare SUMO case")
+      ->type_name("N")
+      ->transform(xpmarl::integerAtLeast(1));
   app.add_option("--metrics-output", metrics_output, "the rows as JSON")
       ->type_name("FILE")
       ->check(xpmarl::outputFile());
@@ -163,17 +175,30 @@ int benchmark(int argc, char** argv) {
   for (int n : {15, 200})
     for (Mode mode : {Mode::Sequential, Mode::LevelBatched, Mode::OpponentModeling, Mode::PlainMappo})
       rows.push_back(run(n, mode, steps, seed));
-  nlohmann::json j = nlohmann::json::array();
-  std::printf("%-7s %-19s %6s %11s %10s %10s %11s %10s %10s %13s\n", "agents", "mode", "steps", "passes_mean",
-              "passes_max", "batch_mean", "median_us", "p95_us", "mean_us", "max|a-a_seq|");
+  const xpmarl::BareSumoRun bare = xpmarl::runBareSumo(dir + "/cpm.net.xml", {dir + "/cpm_loops.rou.xml"},
+                                                       {dir + "/cpm_vtypes.add.xml"}, 15, sumo_steps);
+  const double bare_us = 1e6 * bare.seconds / bare.steps;
+  nlohmann::json j = {{"bare_sumo_15_vehicles_us_per_step", bare_us}, {"bare_sumo_steps", bare.steps},
+                      {"rows", nlohmann::json::array()}};
+  std::printf("bare SUMO, 15 SUMO-driven vehicles on the CPM loops: %.1f us per step (%d steps)\n", bare_us,
+              bare.steps);
+  std::printf("%-7s %-19s %6s %11s %10s %10s %11s %10s %10s %13s %11s\n", "agents", "mode", "steps", "passes_mean",
+              "passes_max", "batch_mean", "median_us", "p95_us", "mean_us", "max|a-a_seq|", "x bare SUMO");
   for (const Measured& m : rows) {
-    std::printf("%-7d %-19s %6d %11.2f %10d %10.1f %11.1f %10.1f %10.1f %13.3g\n", m.agents, modeName(m.mode),
+    // The decision's median against the bare SUMO step of as many vehicles: for the 15-agent rows.
+    const bool comparable = m.agents == 15;
+    const double ratio = m.median_us / bare_us;
+    char times[16] = "-";
+    if (comparable) std::snprintf(times, sizeof times, "%.2f", ratio);
+    std::printf("%-7d %-19s %6d %11.2f %10d %10.1f %11.1f %10.1f %10.1f %13.3g %11s\n", m.agents, modeName(m.mode),
                 m.steps, m.passes_mean, m.passes_max, m.max_batch_mean, m.median_us, m.p95_us, m.mean_us,
-                m.max_abs_diff);
-    j.push_back({{"agents", m.agents}, {"mode", modeName(m.mode)}, {"steps", m.steps},
-                 {"passes_mean", m.passes_mean}, {"passes_max", m.passes_max},
-                 {"max_batch_mean", m.max_batch_mean}, {"median_us", m.median_us}, {"p95_us", m.p95_us},
-                 {"mean_us", m.mean_us}, {"max_abs_action_diff_vs_sequential", m.max_abs_diff}});
+                m.max_abs_diff, times);
+    nlohmann::json row = {{"agents", m.agents}, {"mode", modeName(m.mode)}, {"steps", m.steps},
+                          {"passes_mean", m.passes_mean}, {"passes_max", m.passes_max},
+                          {"max_batch_mean", m.max_batch_mean}, {"median_us", m.median_us}, {"p95_us", m.p95_us},
+                          {"mean_us", m.mean_us}, {"max_abs_action_diff_vs_sequential", m.max_abs_diff}};
+    if (comparable) row["times_bare_sumo_step"] = ratio;
+    j["rows"].push_back(row);
   }
   if (!metrics_output.empty()) xpmarl::writeFileAtomically(metrics_output, j.dump(2) + "\n");
   return 0;

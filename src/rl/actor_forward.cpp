@@ -96,44 +96,139 @@ __attribute__((target("avx2,fma"))) void denseAvx2(const float* x, int rows, int
       }
     }
   }
-  // The outputs past the last block of 8 (the output layer's 4 or 2): scalar fused multiply-adds inline (the same
-  // bits as std::fma), two rows at a time so that their chains overlap.
-  const int done = blocks * 8;
-  for (int r = 0; r < rows; r += 2) {
-    const bool pair = r + 1 < rows;
-    const float* x0 = x + r * in;
-    const float* x1 = pair ? x0 + in : x0;
-    for (int o = done; o < out; ++o) {
-      __m128 a = _mm_setzero_ps(), c = a;
-      for (int i = 0; i < in; ++i) {
-        const __m128 wv = _mm_set_ss(w[i * out + o]);
-        a = _mm_fmadd_ss(_mm_set_ss(x0[i]), wv, a);
-        c = _mm_fmadd_ss(_mm_set_ss(x1[i]), wv, c);
-      }
-      y[r * out + o] = bias[o] + _mm_cvtss_f32(a);
-      if (pair) y[(r + 1) * out + o] = bias[o] + _mm_cvtss_f32(c);
+  // The outputs past the last block of 8 (all of the output layer's 4 or 2): the lanes are those outputs, whose
+  // weights lie side by side for each input, and eight rows run at once so that their chains overlap (rows past
+  // the end repeat the last one and are not stored). Each lane is the same fma chain as densePortable's.
+  const int done = blocks * 8, rest = out - done;
+  if (rest == 0) return;
+  alignas(32) int lane_on[8];
+  for (int k = 0; k < 8; ++k) lane_on[k] = k < rest ? -1 : 0;
+  const __m256i mask = _mm256_load_si256(reinterpret_cast<const __m256i*>(lane_on));
+  for (int r = 0; r < rows; r += 8) {
+    const float* xr[8];
+    for (int k = 0; k < 8; ++k) xr[k] = x + std::min(r + k, rows - 1) * in;
+    __m256 acc[8];
+    for (int k = 0; k < 8; ++k) acc[k] = _mm256_setzero_ps();
+    for (int i = 0; i < in; ++i) {
+      const __m256 wv = _mm256_maskload_ps(w + i * out + done, mask);
+      for (int k = 0; k < 8; ++k) acc[k] = _mm256_fmadd_ps(_mm256_set1_ps(xr[k][i]), wv, acc[k]);
+    }
+    alignas(32) float lanes[8];
+    for (int k = 0; k < 8 && r + k < rows; ++k) {
+      _mm256_store_ps(lanes, acc[k]);
+      for (int o = 0; o < rest; ++o) y[(r + k) * out + done + o] = bias[done + o] + lanes[o];
     }
   }
 }
 
-bool cpuHasAvx2Fma() {
-  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return has;
+// One tile of the AVX-512 kernel: rows [r0, r0 + R) x outputs [o, o + 16 V), masked at the layer's last output
+// (rows past the end repeat the last row and are not stored). R x V accumulators, each lane the same fma chain as
+// densePortable's.
+template <int R, int V>
+__attribute__((target("avx512f"))) void tileAvx512(const float* x, int rows, int r0, int in, int out, int o,
+                                                   const float* w, const float* bias, float* y) {
+  __mmask16 mask[V];
+#pragma GCC unroll 8
+  for (int v = 0; v < V; ++v) {
+    const int lanes = std::clamp(out - (o + 16 * v), 0, 16);
+    mask[v] = static_cast<__mmask16>((1u << lanes) - 1u);
+  }
+  const float* xr[R];
+#pragma GCC unroll 8
+  for (int k = 0; k < R; ++k) xr[k] = x + std::min(r0 + k, rows - 1) * in;
+  __m512 acc[R][V];
+#pragma GCC unroll 8
+  for (int k = 0; k < R; ++k)
+#pragma GCC unroll 8
+    for (int v = 0; v < V; ++v) acc[k][v] = _mm512_setzero_ps();
+  for (int i = 0; i < in; ++i) {
+    const float* wi = w + i * out + o;
+    __m512 wv[V];
+#pragma GCC unroll 8
+    for (int v = 0; v < V; ++v) wv[v] = _mm512_maskz_loadu_ps(mask[v], wi + 16 * v);
+#pragma GCC unroll 8
+    for (int k = 0; k < R; ++k) {
+      const __m512 u = _mm512_set1_ps(xr[k][i]);
+#pragma GCC unroll 8
+      for (int v = 0; v < V; ++v) acc[k][v] = _mm512_fmadd_ps(u, wv[v], acc[k][v]);
+    }
+  }
+#pragma GCC unroll 8
+  for (int k = 0; k < R; ++k) {
+    if (r0 + k >= rows) continue;
+#pragma GCC unroll 8
+    for (int v = 0; v < V; ++v) {
+      const __m512 b = _mm512_maskz_loadu_ps(mask[v], bias + o + 16 * v);
+      _mm512_mask_storeu_ps(y + (r0 + k) * out + o + 16 * v, mask[v], _mm512_add_ps(b, acc[k][v]));
+    }
+  }
 }
 
-void dense(bool vector_kernel, const float* x, int rows, int in, int out, const float* w, const float* bias,
+// The same numbers, sixteen outputs per vector: tiles of 4 rows x 32 outputs (the weights loaded once serve four
+// rows), 2 rows x 64 or a single row x 128, eight accumulators each.
+__attribute__((target("avx512f"))) void denseAvx512(const float* x, int rows, int in, int out, const float* w,
+                                                    const float* bias, float* y) {
+  for (int r = 0; r < rows;) {
+    const int left = rows - r;
+    if (left >= 3) {
+      for (int o = 0; o < out; o += 32) tileAvx512<4, 2>(x, rows, r, in, out, o, w, bias, y);
+      r += 4;
+    } else if (left == 2) {
+      for (int o = 0; o < out; o += 64) tileAvx512<2, 4>(x, rows, r, in, out, o, w, bias, y);
+      r += 2;
+    } else {
+      for (int o = 0; o < out; o += 128) tileAvx512<1, 8>(x, rows, r, in, out, o, w, bias, y);
+      r += 1;
+    }
+  }
+}
+
+bool cpuHas(ActorKernel kernel) {
+  switch (kernel) {
+    case ActorKernel::Avx512: return __builtin_cpu_supports("avx512f");
+    case ActorKernel::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case ActorKernel::Portable: return true;
+    case ActorKernel::Fastest: return true;
+  }
+  return false;
+}
+
+const char* kernelName(ActorKernel kernel) {
+  switch (kernel) {
+    case ActorKernel::Avx512: return "avx512";
+    case ActorKernel::Avx2: return "avx2";
+    case ActorKernel::Portable: return "portable";
+    case ActorKernel::Fastest: return "fastest";
+  }
+  return "";
+}
+
+ActorKernel chosenKernel(ActorKernel asked) {
+  if (asked != ActorKernel::Fastest) {
+    if (!cpuHas(asked)) throw Error(std::string("actor: this CPU cannot run the ") + kernelName(asked) + " kernel");
+    return asked;
+  }
+  for (ActorKernel k : {ActorKernel::Avx512, ActorKernel::Avx2})
+    if (cpuHas(k)) return k;
+  return ActorKernel::Portable;
+}
+
+void dense(ActorKernel kernel, const float* x, int rows, int in, int out, const float* w, const float* bias,
            float* y) {
-  if (vector_kernel)
-    denseAvx2(x, rows, in, out, w, bias, y);
-  else
-    densePortable(x, rows, in, out, w, bias, y);
+  switch (kernel) {
+    case ActorKernel::Avx512: denseAvx512(x, rows, in, out, w, bias, y); return;
+    case ActorKernel::Avx2: denseAvx2(x, rows, in, out, w, bias, y); return;
+    default: densePortable(x, rows, in, out, w, bias, y); return;
+  }
 }
 
 }  // namespace
 
+bool ActorForward::available(ActorKernel kernel) { return cpuHas(kernel); }
+
 ActorForward::ActorForward(const std::vector<std::pair<Eigen::MatrixXf, Eigen::VectorXf>>& layers,
                            const NetworkConfig& config, ActorKernel kernel)
-    : vector_kernel_(kernel == ActorKernel::Fastest && cpuHasAvx2Fma()) {
+    : kernel_(chosenKernel(kernel)) {
   if (layers.size() < 2) throw Error("actor: needs at least one hidden layer and an output layer");
   for (std::size_t l = 0; l < layers.size(); ++l) {
     const Eigen::MatrixXf& w = layers[l].first;
@@ -171,7 +266,7 @@ void ActorForward::forward(const float* obs, int rows, float* loc, float* scale)
   const float* x = obs;
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Layer& L = layers_[l];
-    dense(vector_kernel_, x, rows, L.in, L.out, L.weight_t.data(), L.bias.data(), b.data());
+    dense(kernel_, x, rows, L.in, L.out, L.weight_t.data(), L.bias.data(), b.data());
     if (l + 1 < layers_.size()) {
       Eigen::Map<Eigen::ArrayXf> h(b.data(), static_cast<Eigen::Index>(rows) * L.out);
       h = h.tanh();

@@ -6,8 +6,8 @@
 // The network (networks.h): depth x (Linear, Tanh), then Linear to 2 d outputs, split into loc (d) and the raw
 // scale (d), scale = max(softplus(raw + b) + offset, scale_min) with b = log(exp(bias - offset) - 1).
 // Arithmetic, in float32 as LibTorch: each output is bias + (sum over inputs in input order of fma(x_i, w_i, .)),
-// tanh is Eigen's vectorised float tanh. The AVX2+FMA kernel (chosen at run time where the CPU has it) and the
-// portable one (std::fma) give the same bits, so results do not depend on the CPU. A row's numbers depend only
+// tanh is Eigen's vectorised float tanh. The AVX-512 and AVX2+FMA kernels (the widest the CPU has is chosen at run
+// time) and the portable one (std::fma) give the same bits, so results do not depend on the CPU. A row's numbers depend only
 // on that row, never on which rows share a call (the contract of decision_policy.h). Against LibTorch's pass
 // (another summation order, Sleef's tanh) outputs differ in the last bits: tests RuntimeActor.* bound it.
 #include <utility>
@@ -19,9 +19,9 @@
 
 namespace xpmarl {
 
-// Which kernel runs the Linear layers: the fastest the CPU has (AVX2 + FMA where present), or the portable one
-// (what a CPU without them runs: the same bits, slower).
-enum class ActorKernel { Fastest, Portable };
+// Which kernel runs the Linear layers: the fastest the CPU has (AVX-512, else AVX2 + FMA, else portable), or one
+// named (the same bits, at other speeds). Asking for one the CPU lacks throws Error.
+enum class ActorKernel { Fastest, Avx512, Avx2, Portable };
 
 class ActorForward {
  public:
@@ -29,6 +29,8 @@ class ActorForward {
   // Throws Error for shapes that do not chain.
   ActorForward(const std::vector<std::pair<Eigen::MatrixXf, Eigen::VectorXf>>& layers, const NetworkConfig& config,
                ActorKernel kernel = ActorKernel::Fastest);
+
+  static bool available(ActorKernel kernel);  // whether this CPU can run it
 
   int obsDim() const { return obs_dim_; }
   int actionDim() const { return action_dim_; }
@@ -44,7 +46,7 @@ class ActorForward {
     std::vector<float> bias;
   };
   std::vector<Layer> layers_;
-  bool vector_kernel_ = false;
+  ActorKernel kernel_ = ActorKernel::Portable;  // the one that runs, never Fastest
   int obs_dim_ = 0, action_dim_ = 0, widest_ = 0;
   std::vector<float> scratch_a_, scratch_b_;  // a pass's layer outputs, [rows x widest_]
   float scale_shift_ = 0, scale_offset_ = 0, scale_min_ = 0;

@@ -99,20 +99,29 @@ TEST(RuntimeActor, SampledLatentsAndLogProbsAgreeWithLibTorchs) {
   }
 }
 
-TEST(RuntimeActor, VectorAndPortableKernelsGiveTheSameBits) {
+TEST(RuntimeActor, EveryKernelGivesThePortableKernelsBits) {
+  // Row counts 1-17 reach every tile shape and the rows that repeat the last; both actors reach the masked outputs.
   PolicySet set = PolicySet::load(XPMARL_SOURCE_DIR "/models/m1.pt");
+  int compared = 0;
   for (const ActorNet& actor : {set.weights().decision, set.weights().priority}) {
-    ActorForward fast = actorForward(actor, ActorKernel::Fastest);
     ActorForward portable = actorForward(actor, ActorKernel::Portable);
-    const int rows = 7, d = fast.actionDim();
-    const ObservationBatch obs = randomObservations(rows, fast.obsDim(), 3);
-    std::vector<float> x(obs.data(), obs.data() + obs.size());  // row-major doubles -> floats
-    std::vector<float> loc_a(rows * d), scale_a(rows * d), loc_b(rows * d), scale_b(rows * d);
-    fast.forward(x.data(), rows, loc_a.data(), scale_a.data());
-    portable.forward(x.data(), rows, loc_b.data(), scale_b.data());
-    EXPECT_EQ(loc_a, loc_b);
-    EXPECT_EQ(scale_a, scale_b);
+    for (ActorKernel kernel : {ActorKernel::Fastest, ActorKernel::Avx512, ActorKernel::Avx2}) {
+      if (!ActorForward::available(kernel)) continue;
+      ActorForward fast = actorForward(actor, kernel);
+      const int d = fast.actionDim();
+      for (int rows = 1; rows <= 17; ++rows) {
+        const ObservationBatch obs = randomObservations(rows, fast.obsDim(), 3 + rows);
+        std::vector<float> x(obs.data(), obs.data() + obs.size());  // row-major doubles -> floats
+        std::vector<float> loc_a(rows * d), scale_a(rows * d), loc_b(rows * d), scale_b(rows * d);
+        fast.forward(x.data(), rows, loc_a.data(), scale_a.data());
+        portable.forward(x.data(), rows, loc_b.data(), scale_b.data());
+        EXPECT_EQ(loc_a, loc_b) << rows << " rows";
+        EXPECT_EQ(scale_a, scale_b) << rows << " rows";
+        ++compared;
+      }
+    }
   }
+  EXPECT_GE(compared, 2 * 17);  // at least Fastest against Portable for both actors
 }
 
 TEST(RuntimeActor, ARowsResultDoesNotDependOnTheRowsBesideIt) {
