@@ -23,6 +23,7 @@
 #include "io/atomic_file.h"
 #include "io/progress.h"
 #include "mappo_trainer.h"
+#include "rl/blas_core.h"
 #include "rl/torch_policy.h"
 #include "rollout_server.h"
 #include "scenario_pool.h"
@@ -181,6 +182,7 @@ class Run {
                            "network init and update order from 'seed'; fragment f of iteration k draws its env "
                            "resets and sampling noise from splitmix64(seed, k, f, stream)"},
                           {"torch_threads", threads()},
+                          {"blas_core", blasCoreName()},
                           {"agents", collector_.agentCount()},
                           {"fragments_per_iteration", cfg_.fragmentsPerIteration()},
                           {"rollout_workers", opt_.workers},
@@ -248,10 +250,11 @@ class Run {
       kept += line + std::string(static_cast<std::size_t>(columns - have), ',') + "\n";
     }
     writeFileAtomically(path("train.csv"), kept);
-    // Record the resume (a different thread count can change the arithmetic from here on).
+    // Record the resume (a different thread count or BLAS core can change the arithmetic from here on).
     nlohmann::json run = fs::exists(path("run.json")) ? readJson(path("run.json")) : nlohmann::json::object();
     run["resumes"].push_back({{"iteration", trainer_.iteration()},
                               {"torch_threads", threads()},
+                              {"blas_core", blasCoreName()},
                               {"rollout_workers", opt_.workers},
                               {"command_line", opt_.command_line},
                               {"resumed_utc", utcNow()}});

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "rl/blas_core.h"
 #include "train_program.h"
 
 namespace {
@@ -60,6 +61,12 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
   const auto ra = learningColumns(a / "train.csv"), rb = learningColumns(b / "train.csv");
   EXPECT_EQ(ra.size(), 5u);  // header + 4 iterations
   EXPECT_EQ(ra, rb);
+  // The BLAS kernels are part of the arithmetic: recorded at the start and at the resume.
+  const std::string run_json = readFile(b / "run.json");
+  const std::string blas = "\"blas_core\": \"" + xpmarl::blasCoreName() + "\"";
+  std::size_t first = run_json.find(blas);
+  EXPECT_NE(first, std::string::npos) << run_json;
+  if (first != std::string::npos) EXPECT_NE(run_json.find(blas, first + 1), std::string::npos) << run_json;
   // Starting over in a run directory is refused (it would mix two runs).
   EXPECT_NE(runTrain("--config " + cfg.string() + " --out " + a.string(), base / "again.log"), 0);
   EXPECT_NE(readFile(base / "again.log").find("--resume"), std::string::npos);
