@@ -115,6 +115,11 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
   app.add_option("--background", c.background, "SUMO-driven vehicles kept on the net")
       ->type_name("N")
       ->transform(integerAtLeast(0));
+  app.add_option("--background-warmup", c.background_warmup,
+                 "SUMO steps of 50 ms that the traffic (--background and the route files') runs alone before the "
+                 "CAVs spawn, so that it has spread and queued")
+      ->type_name("N")
+      ->transform(integerAtLeast(0));
   app.add_option("--fcd-output", c.fcd_output, "SUMO floating car data (positions with 6 decimals)")
       ->type_name("FILE");
   app.add_option("--metrics-output", c.metrics_output, "metrics of the run as JSON")->type_name("FILE");

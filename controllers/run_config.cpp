@@ -68,6 +68,8 @@ void validateRunConfig(RunConfig& c) {
   if (!c.metrics_output.empty()) checkOutputFile("--metrics-output", c.metrics_output, problems);
   if (!c.sumo_log.empty()) checkOutputFile("--sumo-log", c.sumo_log, problems);
   if (!c.gui && c.realtime) problems.push_back("--realtime: only with --gui");
+  if (c.background_warmup < 0)
+    problems.push_back("--background-warmup: a number of steps >= 0, got " + std::to_string(c.background_warmup));
   if (!c.gui && !c.screenshot_dir.empty()) problems.push_back("--screenshot-dir: only with --gui");
   if (!c.screenshot_dir.empty() && !std::filesystem::is_directory(c.screenshot_dir))
     checkOutputFile("--screenshot-dir", c.screenshot_dir, problems);  // a directory it can make
@@ -100,6 +102,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"noise_reference_layout", c.noise_reference_layout},
                         {"zero_slots", c.zero_slots},
                         {"background", c.background},
+                        {"background_warmup", c.background_warmup},
                         {"fcd_output", c.fcd_output},
                         {"metrics_output", c.metrics_output},
                         {"sumo_log", c.sumo_log},

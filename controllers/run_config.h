@@ -40,6 +40,7 @@ struct RunConfig {
   bool noise_reference_layout = false;   // M5: the reference code's noise layout and placeholder noise
   bool zero_slots = false;               // m1, m3..m5 (an ablation): the decision actor's action slots held at 0
   int background = 0;
+  int background_warmup = 0;             // SUMO steps of the traffic alone before the CAVs spawn (co_simulation.h)
   std::string fcd_output;
   std::string metrics_output;
   std::string sumo_log;

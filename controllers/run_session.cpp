@@ -32,6 +32,7 @@ CoSimulationDef coSimulationDef(const RunConfig& c) {
   if (c.gui) s.extra_args = {"--gui-settings-file", XPMARL_GUI_SETTINGS};  // live_view.h: a plain map
   def.dynamics.vmas_drag = c.vmas_drag;
   def.background_vehicles = c.background;
+  def.background_warmup_steps = c.background_warmup;
   def.seed = c.seed * 2 + 1;  // background traffic: its own stream, apart from spawning
   return def;
 }

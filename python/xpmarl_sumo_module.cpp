@@ -34,6 +34,8 @@ const std::map<std::string, OptionSetter>& envOptions() {
       {"agents", [](ParallelEnvDef& d, const py::handle& v) { d.run.agents = v.cast<int>(); }},
       {"steps", [](ParallelEnvDef& d, const py::handle& v) { d.run.steps = v.cast<int>(); }},
       {"background", [](ParallelEnvDef& d, const py::handle& v) { d.run.background = v.cast<int>(); }},
+      {"background_warmup",
+       [](ParallelEnvDef& d, const py::handle& v) { d.run.background_warmup = v.cast<int>(); }},
       {"net", [](ParallelEnvDef& d, const py::handle& v) { d.run.net = v.cast<std::string>(); }},
       {"routes", [](ParallelEnvDef& d, const py::handle& v) { d.run.routes = v.cast<std::vector<std::string>>(); }},
       {"additional",

@@ -222,6 +222,41 @@ TEST(CoSimulation, KeepsTheRequestedNumberOfBackgroundVehicles) {
   }
 }
 
+// The warm-up is the traffic's steps alone: after it the background has driven as long as in stepping the
+// same count without CAVs, at the same SUMO time, and the first CAV is placed into that traffic.
+TEST(CoSimulation, BackgroundWarmupIsTheTrafficsOwnStepsBeforeAnyCav) {
+  CoSimulationDef def = cpmDef({"cpm_loops.rou.xml"});
+  def.background_vehicles = 8;
+  def.seed = 5;
+  def.background_warmup_steps = -1;
+  try {
+    CoSimulation bad(def);
+    ADD_FAILURE() << "a negative warm-up was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("warm-up"), std::string::npos) << e.what();
+  }
+  def.background_warmup_steps = 0;
+  std::vector<std::pair<std::string, Vec2>> stepped;
+  {
+    CoSimulation sim(def);
+    for (int t = 0; t < 120; ++t) sim.step({});
+    EXPECT_NEAR(sim.sumo().time(), 6.0, 1e-9);
+    for (const BackgroundVehicle& b : sim.background()) stepped.push_back({b.id, b.box.center_world});
+  }
+  def.background_warmup_steps = 120;
+  CoSimulation warm(def);
+  EXPECT_NEAR(warm.sumo().time(), 6.0, 1e-9);
+  EXPECT_EQ(warm.agentCount(), 0);
+  ASSERT_EQ(warm.background().size(), stepped.size());
+  double moved = 0;
+  for (std::size_t k = 0; k < stepped.size(); ++k) {
+    EXPECT_EQ(warm.background()[k].id, stepped[k].first);
+    EXPECT_NEAR((warm.background()[k].box.center_world - stepped[k].second).norm(), 0.0, 1e-9);
+    moved = std::max(moved, warm.background()[k].velocity_world.norm());
+  }
+  EXPECT_GT(moved, 0.0);
+}
+
 TEST(SumoBridge, RefusesASecondEmbeddedSimulation) {
   CoSimulation sim(cpmDef({"cpm_loops.rou.xml"}));
   SumoConnectionDef def;

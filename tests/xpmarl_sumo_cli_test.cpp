@@ -216,4 +216,23 @@ TEST(XpmarlSumoCliTest, ABackgroundRequestBeyondWhatSumoInsertsIsAWarningWithThe
   EXPECT_EQ(fine.err.find("warning"), std::string::npos) << fine.err;
 }
 
+// --background-warmup N: the traffic runs N steps alone, so the FCD shows it from t = 0 and the first CAV at
+// N x 50 ms; a negative count is one line.
+TEST(XpmarlSumoCliTest, BackgroundWarmupRunsTheTrafficAloneFirst) {
+  const std::string dir = testDir(), fcd = dir + "/warm.fcd.xml";
+  const ProgramRun r = run(dir, {"--controller", "rule", "--steps", "20", "--agents", "3", "--background", "6",
+                                 "--background-warmup", "100", "--fcd-output", fcd, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string x = readFile(fcd);
+  const std::size_t first_cav = x.find("<vehicle id=\"cav");
+  ASSERT_NE(first_cav, std::string::npos);
+  const std::size_t step = x.rfind("<timestep time=\"", first_cav);
+  ASSERT_NE(step, std::string::npos);
+  EXPECT_NEAR(std::stod(x.substr(step + 16, 12)), 5.0, 1e-6) << x.substr(step, 40);
+  EXPECT_NE(x.find("<timestep time=\"0.05"), std::string::npos);  // the traffic's own steps are in the FCD
+  const ProgramRun bad = run(dir, {"--background-warmup", "-3"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err_lines, std::vector<std::string>{kPrefix + "--background-warmup: expected an integer >= 0, got '-3'"});
+}
+
 }  // namespace

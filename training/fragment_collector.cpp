@@ -44,9 +44,12 @@ struct FragmentCollector::Impl {
 
   Impl(const TrainConfig& c) : config(c), members(trainingEnvDefs(c)) { use({0, 0}, 0); }
 
-  // One SUMO per process: the old environment is closed before the next one starts.
+  // One SUMO per process: the old environment is closed before the next one starts. A member without traffic
+  // of ours keeps its SUMO from fragment to fragment (a reset places every agent anew); one with traffic or a
+  // warm-up starts a fresh SUMO seeded by the fragment, so that a fragment depends on its seed alone.
   XpEnv& use(const ScenarioDraw& d, std::uint64_t seed) {
-    if (env && d.member == member && d.background == 0 && background == 0) return *env;
+    const bool fresh = d.background > 0 || members[static_cast<std::size_t>(d.member)].cosim.background_warmup_steps > 0;
+    if (env && d.member == member && !fresh && background == 0) return *env;
     env.reset();
     EnvDef def = members[static_cast<std::size_t>(d.member)];
     def.cosim.background_vehicles = d.background;

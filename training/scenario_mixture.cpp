@@ -53,6 +53,7 @@ std::vector<EnvDef> trainingEnvDefs(const TrainConfig& config) {
     }
     if (s.agents > 0) def.scenario.agents = s.agents;
     if (s.episode_steps > 0) def.scenario.episode_steps = s.episode_steps;
+    def.cosim.background_warmup_steps = s.background_warmup;
     def.scenario.rules = EpisodeRules::Training;  // any collision ends a training episode (SPEC §3)
     def.stale_respawn_observation = config.stale_respawn_observation;
     def.steering_log_across_spawns = config.steering_log_across_spawns;

@@ -71,6 +71,7 @@ void expandPools(TrainConfig& config, const std::string& run_dir, std::ostream* 
       s.agents = pool.agents;
       s.background_min = pool.background_min;
       s.background_max = pool.background_max;
+      s.background_warmup = pool.background_warmup;
       s.episode_steps = pool.episode_steps;
       config.scenarios.push_back(s);
       record.push_back({{"pool", p}, {"type", pool.type}, {"seed", seed}, {"scenario", s.scenario}});

@@ -109,13 +109,14 @@ std::vector<TrainScenario> readScenarios(const nlohmann::json& list, const std::
       bad.push_back(at + " must be an object");
       continue;
     }
-    checkKeys(e, at, {"scenario", "weight", "agents", "background", "episode_steps"}, bad);
+    checkKeys(e, at, {"scenario", "weight", "agents", "background", "background_warmup", "episode_steps"}, bad);
     TrainScenario s;
     if (!e.contains("scenario")) bad.push_back(at + ": 'scenario' is required");
     readString(e, at, "scenario", s.scenario, bad);
     readDouble(e, at, "weight", s.weight, 0.0, bad);
     readInt(e, at, "agents", s.agents, 1, bad);
     readBackground(e, at, s.background_min, s.background_max, bad);
+    readInt(e, at, "background_warmup", s.background_warmup, 0, bad);
     readInt(e, at, "episode_steps", s.episode_steps, 2, bad);
     out.push_back(s);
   }
@@ -135,7 +136,9 @@ std::vector<ScenarioPool> readPools(const nlohmann::json& list, const std::strin
       bad.push_back(at + " must be an object");
       continue;
     }
-    checkKeys(e, at, {"type", "count", "seed", "weight", "agents", "background", "size", "episode_steps"}, bad);
+    checkKeys(e, at, {"type", "count", "seed", "weight", "agents", "background", "background_warmup", "size",
+                      "episode_steps"},
+              bad);
     ScenarioPool p;
     readString(e, at, "type", p.type, bad);
     if (p.type != "grid" && p.type != "spider" && p.type != "random")
@@ -148,6 +151,7 @@ std::vector<ScenarioPool> readPools(const nlohmann::json& list, const std::strin
     readDouble(e, at, "weight", p.weight, 0.0, bad);
     readInt(e, at, "agents", p.agents, 1, bad);
     readBackground(e, at, p.background_min, p.background_max, bad);
+    readInt(e, at, "background_warmup", p.background_warmup, 0, bad);
     readInt(e, at, "size", p.size, 2, bad);
     readInt(e, at, "episode_steps", p.episode_steps, 2, bad);
     out.push_back(p);
@@ -252,6 +256,7 @@ nlohmann::json toJson(const TrainConfig& c) {
     if (s.agents > 0) e["agents"] = s.agents;
     if (s.background_max > 0) e["background"] = backgroundJson(s.background_min, s.background_max);
     if (s.episode_steps > 0) e["episode_steps"] = s.episode_steps;
+    if (s.background_warmup > 0) e["background_warmup"] = s.background_warmup;
     scenarios.push_back(e);
   }
   nlohmann::json pools = nlohmann::json::array();
@@ -262,6 +267,7 @@ nlohmann::json toJson(const TrainConfig& c) {
                      {"weight", p.weight},
                      {"agents", p.agents},
                      {"background", backgroundJson(p.background_min, p.background_max)},
+                     {"background_warmup", p.background_warmup},
                      {"size", p.size},
                      {"episode_steps", p.episode_steps}});
   nlohmann::json j = {{"model", c.model},
@@ -285,7 +291,7 @@ nlohmann::json toJson(const TrainConfig& c) {
   // A plain single scenario keeps the single key, as configs write it.
   const TrainScenario& first = c.scenarios.front();
   if (c.scenarios.size() == 1 && first.weight == 1 && first.agents == 0 && first.background_max == 0 &&
-      first.episode_steps == 0)
+      first.episode_steps == 0 && first.background_warmup == 0)
     j["scenario"] = first.scenario;
   else
     j["scenarios"] = scenarios;

@@ -28,6 +28,8 @@ struct TrainScenario {
                                               // per fragment from [min, max]
   int episode_steps = 0;                      // 0: the scenario's (cpm_full's 1,200 would be played on past
                                               // every fragment's end for the episode statistics)
+  int background_warmup = 0;                  // SUMO steps the traffic runs alone in each fragment's fresh SUMO
+                                              // before the agents spawn (CoSimulationDef::background_warmup_steps)
 };
 
 // Generated networks in training: `count` xpmarl-generate scenarios of one type, seeds seed .. seed+count-1,
@@ -42,6 +44,7 @@ struct ScenarioPool {
   int background_min = 0, background_max = 0;
   int size = 4;               // xpmarl-generate --size
   int episode_steps = 128;    // xpmarl-generate --steps
+  int background_warmup = 0;  // as TrainScenario's
 };
 
 struct TrainConfig {

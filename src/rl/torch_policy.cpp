@@ -5,6 +5,7 @@
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <utility>
 
 #include <torch/serialize.h>
 
@@ -167,6 +168,8 @@ std::string PolicySet::bytes() const {
 void PolicySet::save(const std::string& path) const { writeFileAtomically(path, bytes()); }
 
 struct ActorDecisionPolicy::State {
+  State(ActorForward a, BoxMap b, bool s, at::Generator g)
+      : actor(std::move(a)), box(std::move(b)), sample(s), generator(std::move(g)) {}
   ActorForward actor;
   BoxMap box;
   bool sample = false;
@@ -178,8 +181,8 @@ struct ActorDecisionPolicy::State {
 };
 
 ActorDecisionPolicy::ActorDecisionPolicy(PolicySet& set, bool sample, std::uint64_t seed)
-    : state_(std::make_shared<State>(State{actorForward(set.weights().decision), BoxMap(set.weights().decision_box),
-                                           sample, makeTorchGenerator(seed)})) {}
+    : state_(std::make_shared<State>(actorForward(set.weights().decision), BoxMap(set.weights().decision_box), sample,
+                                     makeTorchGenerator(seed))) {}
 
 int ActorDecisionPolicy::observationSize() const { return state_->actor.obsDim(); }
 
@@ -228,6 +231,8 @@ Eigen::MatrixX2d ActorDecisionPolicy::act(const ObservationBatch& rows, const st
 }
 
 struct ActorPriorityPolicy::State {
+  State(ActorForward a, BoxMap b, bool s, at::Generator g)
+      : actor(std::move(a)), box(std::move(b)), sample(s), generator(std::move(g)) {}
   ActorForward actor;
   BoxMap box;
   bool sample = false;
@@ -244,8 +249,8 @@ const ActorNet& priorityActorOf(PolicySet& set) {
 }  // namespace
 
 ActorPriorityPolicy::ActorPriorityPolicy(PolicySet& set, bool sample, std::uint64_t seed)
-    : state_(std::make_shared<State>(State{actorForward(priorityActorOf(set)), BoxMap(set.weights().priority_box),
-                                           sample, makeTorchGenerator(seed)})) {}
+    : state_(std::make_shared<State>(actorForward(priorityActorOf(set)), BoxMap(set.weights().priority_box), sample,
+                                     makeTorchGenerator(seed))) {}
 
 int ActorPriorityPolicy::observationSize() const { return state_->actor.obsDim(); }
 

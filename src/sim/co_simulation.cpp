@@ -5,9 +5,21 @@
 #include <unordered_set>
 
 namespace xpmarl {
+namespace {
+
+// Checked before SUMO starts.
+const CoSimulationDef& checked(const CoSimulationDef& def) {
+  if (def.background_vehicles < 0)
+    throw Error("background vehicles: a count >= 0, got " + std::to_string(def.background_vehicles));
+  if (def.background_warmup_steps < 0)
+    throw Error("background warm-up: a step count >= 0, got " + std::to_string(def.background_warmup_steps));
+  return def;
+}
+
+}  // namespace
 
 CoSimulation::CoSimulation(const CoSimulationDef& def)
-    : def_(def), dynamics_(def.dynamics), sumo_(SumoBridge::open(def.sumo)), rng_(def.seed) {
+    : def_(checked(def)), dynamics_(def.dynamics), sumo_(SumoBridge::open(def.sumo)), rng_(def.seed) {
   SumoBridge& sumo = *sumo_;
   map_ = RoadMap::build(sumo.lanes(), [&](const std::string& edge) {
     return sumo.edgeParameter(edge, "xpmarl.road_group");
@@ -23,6 +35,11 @@ CoSimulation::CoSimulation(const CoSimulationDef& def)
   if (std::find(types.begin(), types.end(), def_.cav_type) == types.end())
     throw Error("vehicle type '" + def_.cav_type + "' is not defined in the loaded SUMO files");
   keepBackground();
+  for (int t = 0; t < def_.background_warmup_steps; ++t) {  // as step() does, without CAVs
+    sumo_->step();
+    readBackground();
+    keepBackground();
+  }
 }
 
 CoSimulation::~CoSimulation() = default;

@@ -31,6 +31,10 @@ struct CoSimulationDef {
   int background_vehicles = 0;              // SUMO-driven vehicles of ours kept on the net (on the CAV paths'
                                             // routes), besides whatever the route files drive
   std::uint64_t seed = 0;                   // background route choice
+  // SUMO steps run right after the start with SUMO's traffic alone, before any CAV exists: the traffic has
+  // spread, braked and queued where it queues when the first agents spawn (clear of it). For short training
+  // episodes, whose fresh SUMO would otherwise only ever show vehicles just inserted (docs/TRAINING.md).
+  int background_warmup_steps = 0;
 };
 
 struct CavCommand {

@@ -19,7 +19,8 @@ TrainConfig mixture() {
     "scenarios": [
       {"scenario": "cpm_intersection", "weight": 1},
       {"scenario": "cpm_merge_in", "weight": 2, "background": [3, 6]},
-      {"scenario": "cpm_full", "weight": 5, "agents": 4, "episode_steps": 128, "background": 2}
+      {"scenario": "cpm_full", "weight": 5, "agents": 4, "episode_steps": 128, "background": 2,
+       "background_warmup": 300}
     ]})"),
                              "test");
 }
@@ -78,6 +79,8 @@ TEST(ScenarioMixture, MembersGetTheirAgentsEpisodeLengthAndTrainingRules) {
   }
   EXPECT_EQ(defs[2].scenario.name, "cpm_full");
   EXPECT_EQ(defs[2].scenario.episode_steps, 128);
+  EXPECT_EQ(defs[2].cosim.background_warmup_steps, 300);
+  EXPECT_EQ(defs[1].cosim.background_warmup_steps, 0);
 }
 
 TEST(ScenarioMixture, MembersWithDifferentAgentCountsAreRefused) {
@@ -97,8 +100,9 @@ TEST(ScenarioMixture, MembersWithDifferentAgentCountsAreRefused) {
 TEST(ScenarioMixture, ConfigProblemsAreNamedOneLineEach) {
   const nlohmann::json bad = nlohmann::json::parse(R"({
     "scenario": "cpm_intersection",
-    "scenarios": [{"scenario": "cpm_full", "weight": 0, "background": [5, 2], "colour": 1}, {"weight": 1}],
-    "pools": [{"type": "hexagon", "count": 0}]})");
+    "scenarios": [{"scenario": "cpm_full", "weight": 0, "background": [5, 2], "colour": 1}, {"weight": 1,
+                   "background_warmup": -5}],
+    "pools": [{"type": "hexagon", "count": 0, "background_warmup": 1.5}]})");
   try {
     trainConfigFromJson(bad, "cfg");
     FAIL() << "expected a ConfigError";
@@ -109,7 +113,8 @@ TEST(ScenarioMixture, ConfigProblemsAreNamedOneLineEach) {
          {"cfg: 'scenario' and 'scenarios' exclude each other", "cfg: 'scenarios'[0]: 'weight' must be a number > 0",
           "cfg: 'scenarios'[0]: 'background' must be a vehicle count", "cfg: 'scenarios'[0]: 'colour' is not a known key",
           "cfg: 'scenarios'[1]: 'scenario' is required", "cfg: 'pools'[0]: 'type' must be grid, spider or random",
-          "cfg: 'pools'[0]: 'count' must be >= 1", "cfg: 'pools'[0]: 'seed' (the first network's seed) is required"})
+          "cfg: 'pools'[0]: 'count' must be >= 1", "cfg: 'pools'[0]: 'seed' (the first network's seed) is required",
+          "cfg: 'scenarios'[1]: 'background_warmup' must be >= 0", "cfg: 'pools'[0]: 'background_warmup' must be an integer"})
       EXPECT_NE(all.find(expected), std::string::npos) << expected << "\nin:\n" << all;
   }
 }
@@ -125,7 +130,9 @@ TEST(ScenarioMixture, AConfigRoundTripsThroughItsJson) {
     EXPECT_EQ(a.scenarios[m].background_min, b.scenarios[m].background_min);
     EXPECT_EQ(a.scenarios[m].background_max, b.scenarios[m].background_max);
     EXPECT_EQ(a.scenarios[m].episode_steps, b.scenarios[m].episode_steps);
+    EXPECT_EQ(a.scenarios[m].background_warmup, b.scenarios[m].background_warmup);
   }
+  EXPECT_EQ(b.scenarios[2].background_warmup, 300);
   // A single plain scenario stays the single key.
   const nlohmann::json one = toJson(trainConfigFromJson(nlohmann::json::parse(R"({"scenario": "cpm_full"})"), "t"));
   EXPECT_EQ(one.at("scenario"), "cpm_full");
