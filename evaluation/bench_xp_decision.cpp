@@ -158,7 +158,7 @@ int benchmark(int argc, char** argv) {
       ->type_name("N")
       ->transform(xpmarl::unsignedInteger());
   std::string dir = XPMARL_DEFAULT_NET_DIR;
-  int sumo_steps = 4000;
+  int sumo_steps = 6000;
   app.add_option("--net-dir", dir, "directory of cpm.net.xml, cpm_loops.rou.xml and cpm_vtypes.add.xml (the bare "
                                    "SUMO step)")
       ->type_name("DIR")
