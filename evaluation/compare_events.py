@@ -13,7 +13,6 @@ numbers. Paths are compared by their index: our route `intersection_<k>` is the 
   python3 evaluation/compare_events.py --ours runs/ev_s0.csv runs/ev_s1.csv \
       --reference ../shared/reference-data/cpm_intersection_m2_training/events_ref_M2.csv --reference-steps 65536
 """
-import argparse
 import collections
 import csv
 import json
@@ -23,17 +22,11 @@ import sys
 
 FRAMES = 4096
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from one_line_errors import failer, one_line_parser  # noqa: E402
 
-def fail(msg):
-    print(f"compare_events: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """argparse's usage block on a bad argument would break the one-line error contract."""
-
-    def error(self, message):
-        fail(message + " (see --help)")
+fail = failer("compare_events")
+OneLineParser = one_line_parser(fail)
 
 
 def read_rows(path):

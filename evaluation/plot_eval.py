@@ -27,17 +27,11 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from one_line_errors import failer, one_line_parser  # noqa: E402
 
-def fail(message):
-    print(f"plot_eval.py: error: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """argparse's usage block on a bad argument would break the one-line error contract."""
-
-    def error(self, message):
-        fail(message + " (see --help)")
+fail = failer("plot_eval.py: error")
+OneLineParser = one_line_parser(fail)
 
 
 def split_prefix(spec):

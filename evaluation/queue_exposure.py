@@ -5,15 +5,22 @@ drive into standing SUMO vehicles; a training mixture has to show them that situ
 when its FCD position lies within --ahead metres along the CAV's heading and --side metres across it; it
 "stands" below --standing m/s and is "slower" when at least --slower m/s slower than the CAV.
 
-  evaluation/queue_exposure.py FCD.xml [FCD.xml ...] [--ahead 0.8] [--side 0.15] [--json OUT]
+  evaluation/queue_exposure.py FCD.xml [FCD.xml ...] [--ahead 0.8] [--side 0.15] [--standing 0.05]
+                               [--slower 0.2] [--json OUT]
 
 Prints one line per file: CAV-steps, the share of them with a standing vehicle ahead, with a slower one ahead,
 and the mean number of SUMO vehicles per step."""
-import argparse
 import json
 import math
+import os
 import sys
 import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from one_line_errors import failer, one_line_parser  # noqa: E402
+
+fail = failer("queue_exposure: error")
+OneLineParser = one_line_parser(fail)
 
 
 def exposure(path, ahead, side, standing, slower):
@@ -43,15 +50,17 @@ def exposure(path, ahead, side, standing, slower):
                 behind_slower += slow
             elem.clear()
     except (OSError, ET.ParseError) as e:
-        raise SystemExit(f"queue_exposure.py: error: '{path}': {e}")
+        fail(f"'{path}': {e}")
+    except (TypeError, ValueError) as e:  # a <vehicle> without x, y, angle or speed
+        fail(f"'{path}': not SUMO FCD output ({e})")
     if cav_steps == 0:
-        raise SystemExit(f"queue_exposure.py: error: '{path}': no CAV (id cav...) in it")
+        fail(f"'{path}': no CAV (a vehicle whose id starts with 'cav') in it")
     return {"file": path, "cav_steps": cav_steps, "standing_ahead_share": behind_standing / cav_steps,
             "slower_ahead_share": behind_slower / cav_steps, "sumo_vehicles_per_step": vehicle_steps / steps}
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p = OneLineParser(description=__doc__.split("\n\n")[0])
     p.add_argument("fcd", nargs="+")
     p.add_argument("--ahead", type=float, default=0.8)
     p.add_argument("--side", type=float, default=0.15)
@@ -67,8 +76,12 @@ def main():
         print(f"{r['file']}: {r['cav_steps']} CAV-steps, standing ahead {100 * r['standing_ahead_share']:.2f} %, "
               f"slower ahead {100 * r['slower_ahead_share']:.2f} %, {r['sumo_vehicles_per_step']:.1f} SUMO vehicles")
     if a.json:
-        with open(a.json, "w") as f:
-            json.dump(rows, f, indent=1)
+        try:
+            with open(a.json + ".tmp", "w") as f:
+                json.dump(rows, f, indent=1)
+            os.replace(a.json + ".tmp", a.json)
+        except OSError as e:
+            fail(f"--json '{a.json}': {e}")
 
 
 if __name__ == "__main__":

@@ -25,17 +25,11 @@ import time
 
 PROGRESS = re.compile(rb"(\S+) (\d+)/(\d+)  ")
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from one_line_errors import failer, one_line_parser  # noqa: E402
 
-def fail(msg):
-    print(f"soak: error: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """argparse's usage block would break the one-line error contract."""
-
-    def error(self, message):
-        fail(message)
+fail = failer("soak: error")
+OneLineParser = one_line_parser(fail, hint="")
 
 
 def tree_rss_kib(root):

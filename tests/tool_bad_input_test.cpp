@@ -1,6 +1,6 @@
 // Bad input for the newer programs and scripts (issue 19): xpmarl-generate, xpmarl-seed-stats,
 // training/import_sigmarl.py, training/export_reftrain_policy.py, training/plot_learning_curves.py, evaluation/plot_eval.py, plot_density.py,
-// compare_events.py and xpmarl-eval --scenario on a generated folder. Each case: exit code 2, one line on
+// compare_events.py, queue_exposure.py and xpmarl-eval --scenario on a generated folder. Each case: exit code 2, one line on
 // stderr that starts with the program's prefix, and no output left behind.
 #include <gtest/gtest.h>
 
@@ -134,6 +134,21 @@ TEST_F(ToolBadInput, CompareEvents) {
              {"--json", "", "argument --json"},
              {"--frobnicate", "", "unrecognized arguments"},
              {"--ours failed_events.csv", "", "the run failed at step 40"}});
+}
+
+TEST_F(ToolBadInput, QueueExposure) {
+  write("nocav.fcd.xml", "<fcd-export><timestep time=\"0.00\"><vehicle id=\"bg0\" x=\"1\" y=\"1\" angle=\"0\" "
+                         "speed=\"0\"/></timestep></fcd-export>\n");
+  write("nox.fcd.xml", "<fcd-export><timestep time=\"0.00\"><vehicle id=\"cav0.0\" y=\"1\" angle=\"0\" "
+                       "speed=\"0\"/></timestep></fcd-export>\n");
+  expectAll(kPython + " " + kSource + "/evaluation/queue_exposure.py", "queue_exposure: error: ",
+            {{"missing.xml", "", "No such file"},
+             {"garbage.txt", "", "syntax error"},
+             {"nocav.fcd.xml", "", "no CAV"},
+             {"nox.fcd.xml", "", "not SUMO FCD output"},
+             {"nocav.fcd.xml --ahead -1", "", "--ahead must be positive"},
+             {"nocav.fcd.xml --side abc", "", "argument --side"},
+             {"nocav.fcd.xml --frobnicate", "", "unrecognized arguments"}});
 }
 
 TEST_F(ToolBadInput, PlotLearningCurves) {

@@ -19,17 +19,11 @@ import csv
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "evaluation"))
+from one_line_errors import failer, one_line_parser  # noqa: E402
 
-def fail(msg):
-    print(f"compare_trainer_stats: error: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """argparse's usage block on a bad argument would break the one-line error contract."""
-
-    def error(self, message):
-        fail(message + " (see --help)")
+fail = failer("compare_trainer_stats: error")
+OneLineParser = one_line_parser(fail)
 
 
 # statistic: (title, our column and factor (None: the entropy term), the port's column)

@@ -22,17 +22,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "evaluation"))
+from one_line_errors import failer, one_line_parser  # noqa: E402
 
-def fail(msg):
-    print(f"plot_learning_curves: error: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """argparse's usage block on a bad argument would break the one-line error contract."""
-
-    def error(self, message):
-        fail(message + " (see --help)")
+fail = failer("plot_learning_curves: error")
+OneLineParser = one_line_parser(fail)
 
 
 def read_rows(path):
