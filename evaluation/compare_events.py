@@ -15,7 +15,6 @@ numbers. Paths are compared by their index: our route `intersection_<k>` is the 
 """
 import collections
 import csv
-import json
 import math
 import os
 import sys
@@ -23,7 +22,7 @@ import sys
 FRAMES = 4096
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from one_line_errors import failer, one_line_parser  # noqa: E402
+from tool_cli import failer, one_line_parser, write_json_atomically  # noqa: E402
 
 fail = failer("compare_events")
 OneLineParser = one_line_parser(fail)
@@ -133,12 +132,7 @@ def main():
         al_steps, aa_steps, al = summarize_reference(a.reference)
         result["reference"] = report("reference", al_steps, aa_steps, al, a.reference_steps)
     if a.json:
-        try:  # whole or not at all
-            with open(a.json + ".tmp", "w") as f:
-                json.dump(result, f, indent=1)
-            os.replace(a.json + ".tmp", a.json)
-        except OSError as e:
-            fail(f"--json '{a.json}': cannot write it ({e.strerror})")
+        write_json_atomically(a.json, result, fail)
 
 
 if __name__ == "__main__":

@@ -14,7 +14,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from one_line_errors import failer, one_line_parser  # noqa: E402
+from tool_cli import failer, one_line_parser  # noqa: E402
 
 fail = failer("plot_density.py: error")
 OneLineParser = one_line_parser(fail)

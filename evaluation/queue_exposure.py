@@ -10,14 +10,13 @@ when its FCD position lies within --ahead metres along the CAV's heading and --s
 
 Prints one line per file: CAV-steps, the share of them with a standing vehicle ahead, with a slower one ahead,
 and the mean number of SUMO vehicles per step."""
-import json
 import math
 import os
 import sys
 import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from one_line_errors import failer, one_line_parser  # noqa: E402
+from tool_cli import failer, one_line_parser, write_json_atomically  # noqa: E402
 
 fail = failer("queue_exposure: error")
 OneLineParser = one_line_parser(fail)
@@ -76,12 +75,7 @@ def main():
         print(f"{r['file']}: {r['cav_steps']} CAV-steps, standing ahead {100 * r['standing_ahead_share']:.2f} %, "
               f"slower ahead {100 * r['slower_ahead_share']:.2f} %, {r['sumo_vehicles_per_step']:.1f} SUMO vehicles")
     if a.json:
-        try:
-            with open(a.json + ".tmp", "w") as f:
-                json.dump(rows, f, indent=1)
-            os.replace(a.json + ".tmp", a.json)
-        except OSError as e:
-            fail(f"--json '{a.json}': {e}")
+        write_json_atomically(a.json, rows, fail)
 
 
 if __name__ == "__main__":

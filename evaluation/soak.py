@@ -26,7 +26,7 @@ import time
 PROGRESS = re.compile(rb"(\S+) (\d+)/(\d+)  ")
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from one_line_errors import failer, one_line_parser  # noqa: E402
+from tool_cli import failer, one_line_parser  # noqa: E402
 
 fail = failer("soak: error")
 OneLineParser = one_line_parser(fail, hint="")

@@ -20,7 +20,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "evaluation"))
-from one_line_errors import failer, one_line_parser  # noqa: E402
+from tool_cli import failer, one_line_parser  # noqa: E402
 
 fail = failer("compare_trainer_stats: error")
 OneLineParser = one_line_parser(fail)

@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "evaluation"))
-from one_line_errors import failer, one_line_parser  # noqa: E402
+from tool_cli import failer, one_line_parser  # noqa: E402
 
 fail = failer("plot_learning_curves: error")
 OneLineParser = one_line_parser(fail)
