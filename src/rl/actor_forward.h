@@ -7,9 +7,9 @@
 // scale (d), scale = max(softplus(raw + b) + offset, scale_min) with b = log(exp(bias - offset) - 1).
 // Arithmetic, in float32 as LibTorch: each output is bias + (sum over inputs in input order of fma(x_i, w_i, .)),
 // tanh is Eigen's vectorised float tanh. The AVX-512 and AVX2+FMA kernels (the widest the CPU has is chosen at run
-// time) and the portable one (std::fma) give the same bits, so results do not depend on the CPU. A row's numbers depend only
-// on that row, never on which rows share a call (the contract of decision_policy.h). Against LibTorch's pass
-// (another summation order, Sleef's tanh) outputs differ in the last bits: tests RuntimeActor.* bound it.
+// time) and the portable one (std::fma) give the same bits, so results do not depend on the CPU. A row's numbers
+// depend only on that row, never on which rows share a call (the contract of decision_policy.h). Against LibTorch's
+// pass (another summation order, Sleef's tanh) outputs differ in the last bits: tests RuntimeActor.* bound it.
 #include <utility>
 #include <vector>
 
