@@ -82,7 +82,7 @@ std::pair<std::string, std::string> splitHostPort(const std::string& s, const ch
 FrameHeader decodeHeader(const std::uint8_t* h) {
   if (std::memcmp(h, kMagic, 4) != 0) throw ProtocolError("bad magic (not an xpmarl rollout frame)");
   const std::uint8_t type = h[4];
-  if (type < 1 || type > 7) throw ProtocolError("unknown message type " + std::to_string(type));
+  if (type < 1 || type > static_cast<std::uint8_t>(MessageType::Done)) throw ProtocolError("unknown message type " + std::to_string(type));
   std::uint32_t len;
   std::memcpy(&len, h + 5, 4);
   if (len > kMaxPayload)

@@ -25,7 +25,7 @@ struct ProtocolError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::uint32_t kProtocolVersion = 3;
+inline constexpr std::uint32_t kProtocolVersion = 4;
 inline constexpr std::uint32_t kMaxPayload = 16u << 20;  // 16 MiB: a 128-step fragment is ~100 kB, weights ~0.3 MB
 inline constexpr std::size_t kFrameHeader = 9;
 
@@ -34,7 +34,10 @@ inline constexpr std::size_t kFrameHeader = 9;
 // "ADDR:PORT" -> (ADDR, PORT); throws Error naming `what` (the option) otherwise.
 std::pair<std::string, std::string> splitHostPort(const std::string& s, const char* what);
 
-enum class MessageType : std::uint8_t { Hello = 1, Config = 2, Weights = 3, Task = 4, Fragment = 5, Challenge = 6, Response = 7 };
+// Done: the learner ends the run for this worker (an end of the stream without it is a lost connection).
+enum class MessageType : std::uint8_t {
+  Hello = 1, Config = 2, Weights = 3, Task = 4, Fragment = 5, Challenge = 6, Response = 7, Done = 8
+};
 
 struct FrameHeader {
   MessageType type;

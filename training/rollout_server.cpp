@@ -339,7 +339,17 @@ RolloutServer::~RolloutServer() {
   Impl& m = *impl_;
   boost::system::error_code ignored;
   m.acceptor.close(ignored);
-  for (const ConnPtr& c : m.conns) c->socket.close(ignored);
+  // Done tells each worker that the run is over (it exits; without it a closed stream means "connect again").
+  // Without blocking: a worker that does not read finds out when it cannot connect again.
+  const std::string done = encodeFrame(MessageType::Done, "");
+  for (const ConnPtr& c : m.conns) {
+    if (c->open && c->hello && !c->writing) {
+      c->socket.non_blocking(true, ignored);
+      c->socket.write_some(asio::buffer(done), ignored);
+      c->socket.shutdown(tcp::socket::shutdown_send, ignored);
+    }
+    c->socket.close(ignored);
+  }
   // SIGKILL: a stopped or hung worker would never act on SIGTERM, and waitpid would wait forever.
   for (pid_t pid : m.children) ::kill(pid, SIGKILL);
   for (pid_t pid : m.children) ::waitpid(pid, nullptr, 0);

@@ -43,8 +43,9 @@ std::optional<Frame> readFrame(tcp::socket& socket) {
   return f;
 }
 
-// One connection: connect (retrying until the deadline), the handshake, then tasks until the learner is done
-// (true) or the connection is lost (false: the caller connects again).
+// One connection: connect (retrying until the deadline), the handshake, then tasks until the learner says Done
+// (true) or the connection is lost (false: the caller connects again). A learner that closes the connection
+// without Done has dropped this worker (a task timeout, its restart): its run goes on, so connect again.
 bool serve(const std::string& host, const std::string& port, const std::string& learner, const std::string& secret,
            std::chrono::steady_clock::time_point deadline, std::ostream& log) {
   asio::io_context io;
@@ -80,7 +81,11 @@ bool serve(const std::string& host, const std::string& port, const std::string& 
       if (!f && !config)
         throw Error("the learner closed the connection before sending its config (a wrong --secret-file? the "
                     "learner's log says why)");
-      if (!f) return true;  // the learner is done with us
+      if (!f) {
+        log << "xpmarl-train worker " << ::getpid() << ": the learner closed the connection; connecting again\n";
+        return false;
+      }
+      if (f->type == MessageType::Done) return true;
       if (f->type == MessageType::Config) {
         nlohmann::json j;
         try {

@@ -104,6 +104,8 @@ TEST(RolloutProtocol, HeaderChecksMagicTypeAndSize) {
   bad[0] = 'Y';
   EXPECT_THROW(decodeHeader(reinterpret_cast<const std::uint8_t*>(bad.data())), ProtocolError);
   bad = frame;
+  bad[4] = 8;
+  EXPECT_EQ(decodeHeader(reinterpret_cast<const std::uint8_t*>(bad.data())).type, MessageType::Done);
   bad[4] = 9;
   EXPECT_THROW(decodeHeader(reinterpret_cast<const std::uint8_t*>(bad.data())), ProtocolError);
   bad = frame;
