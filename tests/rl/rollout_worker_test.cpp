@@ -34,23 +34,25 @@ int acceptWithin(int listener, int seconds) {
   return ::accept(listener, nullptr, nullptr);
 }
 
+// Reads exactly n bytes (false: the stream ended or timed out first).
+bool recvAll(int fd, std::string& out, std::size_t n) {
+  out.assign(n, '\0');
+  for (std::size_t got = 0; got < n;) {
+    const ssize_t k = ::recv(fd, out.data() + got, n - got, 0);
+    if (k <= 0) return false;
+    got += static_cast<std::size_t>(k);
+  }
+  return true;
+}
+
 // Reads the worker's first frame; true when it is a Hello of this protocol.
 bool readsHello(int fd) {
   timeval tv{10, 0};
   ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  std::string frame(kFrameHeader, '\0');
-  for (std::size_t got = 0; got < frame.size();) {
-    const ssize_t n = ::recv(fd, frame.data() + got, frame.size() - got, 0);
-    if (n <= 0) return false;
-    got += static_cast<std::size_t>(n);
-  }
-  const FrameHeader h = decodeHeader(reinterpret_cast<const std::uint8_t*>(frame.data()));
-  std::string body(h.length, '\0');
-  for (std::size_t got = 0; got < body.size();) {
-    const ssize_t n = ::recv(fd, body.data() + got, body.size() - got, 0);
-    if (n <= 0) return false;
-    got += static_cast<std::size_t>(n);
-  }
+  std::string header, body;
+  if (!recvAll(fd, header, kFrameHeader)) return false;
+  const FrameHeader h = decodeHeader(reinterpret_cast<const std::uint8_t*>(header.data()));
+  if (!recvAll(fd, body, h.length)) return false;
   return h.type == MessageType::Hello && decodeHello(body).version == kProtocolVersion;
 }
 
