@@ -311,6 +311,7 @@ RolloutServer::RolloutServer(const TrainConfig& config, const RolloutServerDef& 
   m.log = log;
   if (!(def.task_timeout_seconds > 0)) throw Error("--task-timeout: expected seconds > 0");
   if (!(def.handshake_timeout_seconds > 0)) throw Error("--handshake-timeout: expected seconds > 0");
+  if (!(def.worker_wait_seconds > 0)) throw Error("--worker-wait: expected seconds > 0");
   if (!def.secret_file.empty()) m.secret = readSecretFile(def.secret_file);
   m.config_frame = encodeFrame(MessageType::Config, toJson(config).dump());
   const auto [host, port] = splitHostPort(def.listen, "--listen");
@@ -370,11 +371,22 @@ std::vector<Fragment> RolloutServer::collect(const PolicySet& policies, std::uin
   m.received = 0;
   m.active = true;
   m.dispatchAll();
+  auto last_connected = std::chrono::steady_clock::now();
   while (m.received < fragments) {
-    m.io.run_one();
+    m.io.run_one();  // returns at least every tick (200 ms)
     if (m.restarts_without_progress > 3 * std::max(1, m.def.workers) + 2)
       throw Error("rollout workers keep dying without delivering a fragment (" +
                   std::to_string(m.restarts_without_progress) + " restarts); see their messages above");
+    const auto now = std::chrono::steady_clock::now();
+    if (std::any_of(m.conns.begin(), m.conns.end(), [](const ConnPtr& c) { return c->open && c->hello; })) {
+      last_connected = now;
+    } else if (std::chrono::duration<double>(now - last_connected).count() > m.def.worker_wait_seconds) {
+      std::ostringstream what;
+      what << "no rollout worker connected to port " << m.port << " for " << m.def.worker_wait_seconds
+           << " s (--worker-wait) while iteration " << iteration << " needs " << (fragments - m.received)
+           << " more fragments; start workers with `xpmarl-train worker --learner ADDR:" << m.port << "`";
+      throw Error(what.str());
+    }
   }
   m.active = false;
   std::vector<Fragment> out;

@@ -17,6 +17,7 @@
 // first frame over 4 KiB is closed with a logged reason before the learner reads another frame or sends it
 // anything. Every connection must say hello within handshake_timeout_seconds; at most max_pending_handshakes
 // connections wait for theirs at a time (more are closed at once), so silent peers cannot crowd out workers.
+// A collection with no connected worker for worker_wait_seconds fails (Error) rather than waiting forever.
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -38,6 +39,10 @@ struct RolloutServerDef {
   std::string secret_file;              // empty: no handshake (loopback only)
   double handshake_timeout_seconds = 10;
   int max_pending_handshakes = 16;
+  // > 0: collect() throws once no worker has been connected (said hello) for this long while fragments are
+  // pending, so a learner whose workers never come (wrong address, a firewall, none started) ends with an
+  // error instead of waiting forever. Started workers that keep dying end it sooner (their restart count).
+  double worker_wait_seconds = 600;
 };
 
 class RolloutServer {

@@ -75,6 +75,11 @@ int train(int argc, char** argv) {
                  "closed (default 10)")
       ->type_name("S")
       ->transform(xpmarl::numberAbove(0));
+  app.add_option("--worker-wait", options.worker_wait,
+                 "the run fails (exit 2) once no rollout worker has been connected for S seconds while it needs "
+                 "fragments, instead of waiting forever for workers that do not come (default 600)")
+      ->type_name("S")
+      ->transform(xpmarl::numberAbove(0));
   CLI::App* worker = app.add_subcommand("worker", "a rollout worker: collects fragments for a learner until it is done");
   worker->add_option("--learner", learner, "the learner's --listen address")
       ->type_name("HOST:PORT")

@@ -169,6 +169,7 @@ class Run {
       d.program = options.program;
       d.secret_file = options.secret_file;
       d.handshake_timeout_seconds = options.handshake_timeout;
+      d.worker_wait_seconds = options.worker_wait;
       d.task_timeout_seconds = options.task_timeout;
       server_ = std::make_unique<RolloutServer>(config, d, options.progress);
     }

@@ -36,6 +36,7 @@ struct TrainOptions {
   double task_timeout = 300;          // seconds a worker may hold one task (--task-timeout)
   std::string secret_file;            // --secret-file: required to listen beyond loopback (rollout_auth.h)
   double handshake_timeout = 10;      // seconds a new connection has to say hello (--handshake-timeout)
+  double worker_wait = 600;           // seconds a collection may go without any connected worker (--worker-wait)
 };
 
 // Starts a new run in options.out_dir (created; must not hold a run already). Returns the iterations done.

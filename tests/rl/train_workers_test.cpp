@@ -1,7 +1,8 @@
 // xpmarl-train with rollout worker processes: a worker killed mid-iteration is replaced, its fragment is
 // collected again, and the run ends with the same weights as in-process collection; a stopped (hung) worker
 // times out the same way; malformed, oversized and unexpected frames close only the offending connection, and
-// a learner fuzzed on loopback with hundreds of random and mutated frames rejects each and trains on unchanged.
+// a learner fuzzed on loopback with hundreds of random and mutated frames rejects each and trains on unchanged;
+// a learner that no worker joins fails after --worker-wait.
 // Runs the built binary; the tests find the learner's workers themselves (/proc) and signal them.
 #include <gtest/gtest.h>
 
@@ -160,6 +161,31 @@ TEST(TrainWorkers, AHungWorkerTimesOutIsReplacedAndTheRunMatchesInProcessCollect
   EXPECT_NE(r.log.find("killed by signal 9; starting a new one"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("iter 3/3"), std::string::npos) << r.log;
   EXPECT_TRUE(r.same_weights) << "the timed-out worker changed the weights";
+  if (!HasFailure()) fs::remove_all(d);
+}
+
+// Only remote workers (--workers 0 with a --listen address) and none comes: the run ends after --worker-wait
+// with exit 2 and a line that says so, instead of waiting forever. A worker that did connect and left counts
+// from when it left (the same clock), which the link-cut test of remote_workers_test.cpp lives with.
+TEST(TrainWorkers, ALearnerThatNoWorkerJoinsFailsAfterTheWorkerWait) {
+  ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
+  const fs::path d = freshDir("alone");
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = runTrain("--workers 0 --listen 127.0.0.1:0 --worker-wait 1.5 --config " +
+                              (d / "config_in.json").string() + " --out " + (d / "run").string(),
+                          d / "alone.log");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string log = readFile(d / "alone.log");
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("no rollout worker connected to port "), std::string::npos) << log;
+  EXPECT_NE(log.find("for 1.5 s (--worker-wait) while iteration 0 needs 4 more fragments"), std::string::npos) << log;
+  EXPECT_GE(seconds, 1.5);
+  EXPECT_LT(seconds, 60) << "the learner waited far beyond --worker-wait";
+  EXPECT_NE(runTrain("--workers 0 --listen 127.0.0.1:0 --worker-wait 0 --config " + (d / "config_in.json").string() +
+                         " --out " + (d / "zero").string(),
+                     d / "zero.log"),
+            0);
+  EXPECT_NE(readFile(d / "zero.log").find("--worker-wait"), std::string::npos) << readFile(d / "zero.log");
   if (!HasFailure()) fs::remove_all(d);
 }
 
