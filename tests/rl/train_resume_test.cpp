@@ -1,5 +1,6 @@
 // xpmarl-train end to end on a tiny config (4 iterations of 256 env-steps, 2 epochs): an uninterrupted run
-// and a run stopped after 2 iterations and resumed end with bit-identical weights and the same log; bad
+// and a run stopped after 2 iterations and resumed (in its folder, and from what training/keep_run.sh kept of
+// it) end with bit-identical weights and the same log; bad
 // configs are rejected naming the file and key. Runs the built binary (one SUMO per process).
 #include <gtest/gtest.h>
 
@@ -43,7 +44,7 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
   ASSERT_TRUE(fs::exists(kTrain)) << kTrain << " is not built";
   const fs::path base = freshDir("resume");
   const fs::path cfg = writeConfig(base, R"({"model": "m1", "seed": 7, "frames_per_iteration": 256,
-    "fragment_steps": 128, "torch_threads": 1, "checkpoint_every": 100,
+    "fragment_steps": 128, "torch_threads": 1, "checkpoint_every": 1,
     "ppo": {"iterations": 4, "epochs": 2, "minibatch": 128}})");
   const fs::path a = base / "a", b = base / "b";
   ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + a.string(), base / "a.log"), 0) << readFile(base / "a.log");
@@ -51,7 +52,18 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
       << readFile(base / "b1.log");
   EXPECT_FALSE(fs::exists(b / "final_policy.pt"));
   ASSERT_TRUE(fs::exists(b / "last_checkpoint.json"));
+  // What training/keep_run.sh keeps of a stopped run (one checkpoint, no older ones) resumes like the run.
+  const fs::path k = base / "kept";
+  const std::string keep = std::string(XPMARL_SOURCE_DIR) + "/training/keep_run.sh " + b.string() + " " + k.string();
+  ASSERT_EQ(std::system((keep + " > " + (base / "keep.log").string() + " 2>&1").c_str()), 0) << readFile(base / "keep.log");
+  int kept_checkpoints = 0;
+  for (const auto& e : fs::directory_iterator(k))
+    kept_checkpoints += e.path().filename().string().rfind("checkpoint_", 0) == 0 && e.path().extension() == ".pt";
+  EXPECT_EQ(kept_checkpoints, 1) << "keep_run.sh keeps the last checkpoint only";
   ASSERT_EQ(runTrain("--workers 0 --resume " + b.string(), base / "b2.log"), 0) << readFile(base / "b2.log");
+  ASSERT_EQ(runTrain("--workers 0 --resume " + k.string(), base / "k2.log"), 0) << readFile(base / "k2.log");
+  EXPECT_EQ(readFile(a / "final_policy.pt"), readFile(k / "final_policy.pt")) << "the kept run resumed differently";
+  EXPECT_EQ(learningColumns(a / "train.csv"), learningColumns(k / "train.csv"));
 
   const std::string wa = readFile(a / "final_policy.pt"), wb = readFile(b / "final_policy.pt");
   ASSERT_FALSE(wa.empty());
@@ -66,7 +78,9 @@ TEST(TrainResume, FourIterationsEqualTwoPlusResumePlusTwo) {
   const std::string blas = "\"blas_core\": \"" + xpmarl::blasCoreName() + "\"";
   std::size_t first = run_json.find(blas);
   EXPECT_NE(first, std::string::npos) << run_json;
-  if (first != std::string::npos) EXPECT_NE(run_json.find(blas, first + 1), std::string::npos) << run_json;
+  if (first != std::string::npos) {
+    EXPECT_NE(run_json.find(blas, first + 1), std::string::npos) << run_json;
+  }
   // Starting over in a run directory is refused (it would mix two runs).
   EXPECT_NE(runTrain("--config " + cfg.string() + " --out " + a.string(), base / "again.log"), 0);
   EXPECT_NE(readFile(base / "again.log").find("--resume"), std::string::npos);
