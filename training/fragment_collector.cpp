@@ -118,7 +118,10 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
     const EnvStep& s = env.step(actions);
     ++length;
     for (int i = 0; i < n; ++i) {
-      f.rewards.push_back(static_cast<float>(s.rewards[i]));
+      const RewardTerms& terms = s.reward_terms[i];
+      const bool in_collision = terms.collision_agent != 0 || terms.collision_lane != 0;
+      const double extra = in_collision ? cfg.collision_penalty - 1.0 : 0.0;  // train_config.h
+      f.rewards.push_back(static_cast<float>(s.rewards[i] - extra));
       ret[i] += s.rewards[i];
     }
     const bool collided =

@@ -30,6 +30,7 @@ const std::set<std::string> kKeys = {"model",
                                      "checkpoint_every",
                                      "torch_threads",
                                      "noise_reference_layout",
+                                     "collision_penalty",
                                      "ppo",
                                      "network",
                                      "comment"};
@@ -210,6 +211,14 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
   readInt(j, where, "checkpoint_every", c.checkpoint_every, 1, bad);
   readInt(j, where, "torch_threads", c.torch_threads, 1, bad);
   readBool(j, where, "noise_reference_layout", c.noise_reference_layout, bad);
+  if (j.contains("collision_penalty")) {
+    const auto& v = j.at("collision_penalty");
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || !(v.get<double>() >= 1.0))
+      bad.push_back(key(where, "collision_penalty") +
+                    " must be a number >= 1 (SPEC 5's collision term is 1; above 1 the rest comes after the clamp)");
+    else
+      c.collision_penalty = v.get<double>();
+  }
   if (j.contains("initial_policy")) {  // "" (fresh networks) is a valid value here
     if (!j.at("initial_policy").is_string())
       bad.push_back(key(where, "initial_policy") + " must be a string (a policy file, or \"\")");
@@ -286,6 +295,7 @@ nlohmann::json toJson(const TrainConfig& c) {
           {"checkpoint_every", c.checkpoint_every},
           {"torch_threads", c.torch_threads},
           {"noise_reference_layout", c.noise_reference_layout},
+          {"collision_penalty", c.collision_penalty},
           {"ppo", toJson(c.ppo)},
           {"network", toJson(c.network)}};
   // A plain single scenario keeps the single key, as configs write it.

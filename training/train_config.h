@@ -77,6 +77,11 @@ struct TrainConfig {
   int checkpoint_every = 10;                   // iterations between checkpoints (also on a new best)
   int torch_threads = 2;                       // LibTorch intra-op threads of the learner
   bool noise_reference_layout = false;         // M5: the reference's noise layout quirk (SPEC §7.5)
+  // What a step in a collision (agent-agent, with a SUMO vehicle, or with a lane bound) costs the agent in the
+  // rewards the PPO update learns from. SPEC §5: 1, as the -1 collision term inside the [-1, 1] clamp. Above 1
+  // the rest (collision_penalty - 1) is subtracted after the clamp, so that a collision can cost more than one
+  // step's clamp allows. The logged episode rewards (train.csv, best.json) stay SPEC §5's.
+  double collision_penalty = 1.0;
   std::string initial_policy;                  // a policy file the actors start from (e.g. an imported SigmaRL
                                                // policy); empty: fresh networks from the seed. With
                                                // ppo.epochs 0 a run only measures the policy's episodes.

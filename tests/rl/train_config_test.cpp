@@ -36,6 +36,7 @@ TEST(TrainConfig, DefaultsAreThePapersSetupInTheCleanMode) {
   EXPECT_FALSE(c.decision_next_value_zero_slots);
   EXPECT_TRUE(c.bootstrap_time_limit);
   EXPECT_FALSE(c.logprob_from_action);
+  EXPECT_EQ(c.collision_penalty, 1.0);  // SPEC §5
 }
 
 TEST(TrainConfig, TheReferenceModeSetsItsSwitchesAndAKeyOverridesOne) {
@@ -58,12 +59,13 @@ TEST(TrainConfig, TheReferenceModeSetsItsSwitchesAndAKeyOverridesOne) {
 
 TEST(TrainConfig, ResolvedConfigRoundTrips) {
   const TrainConfig c = parse(R"({"model": "m5", "seed": 9, "training_mode": "reference", "initial_policy": "p.pt",
-                                  "ppo": {"epochs": 0}})");
+                                  "collision_penalty": 5, "ppo": {"epochs": 0}})");
   const TrainConfig d = trainConfigFromJson(toJson(c), "resolved");
   EXPECT_EQ(toJson(d), toJson(c));
   EXPECT_EQ(d.variant(), ModelVariant::M5);
   EXPECT_EQ(d.ppo.epochs, 0);
   EXPECT_EQ(d.initial_policy, "p.pt");
+  EXPECT_EQ(d.collision_penalty, 5.0);
 }
 
 TEST(TrainConfig, EveryShippedConfigLoads) {
@@ -79,6 +81,15 @@ TEST(TrainConfig, EveryShippedConfigLoads) {
     }
   }
   EXPECT_GE(n, 10) << "training/configs holds the shipped configs";
+}
+
+TEST(TrainConfig, ACollisionPenaltyBelowTheSpecsOrNotANumberIsRefused) {
+  for (const char* v : {"0.5", "0", "-2", "\"high\"", "null"}) {
+    const std::string p = problems(std::string(R"({"collision_penalty": )") + v + "}");
+    EXPECT_NE(p.find("test.json: 'collision_penalty' must be a number >= 1"), std::string::npos) << v << ": " << p;
+  }
+  EXPECT_EQ(parse(R"({"collision_penalty": 1})").collision_penalty, 1.0);
+  EXPECT_EQ(parse(R"({"collision_penalty": 2.5})").collision_penalty, 2.5);
 }
 
 TEST(TrainConfig, EveryProblemIsReportedAtOnceNamingTheKey) {
