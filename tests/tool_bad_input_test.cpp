@@ -151,6 +151,25 @@ TEST_F(ToolBadInput, QueueExposure) {
              {"nocav.fcd.xml --frobnicate", "", "unrecognized arguments"}});
 }
 
+TEST_F(ToolBadInput, ContactAnalysis) {
+  write("ev.csv", "step,event,agent,vehicle,contact\n3,collision,0,bg0,cav_into_vehicle\n");
+  write("nocols.csv", "step,agent\n3,0\n");
+  write("obs.jsonl", "{\"step\": 3, \"agent\": 0, \"observation\": [0], \"action\": [0.5, 0]}\n");
+  write("fcd.xml", "<fcd-export><timestep time=\"0.15\"><vehicle id=\"cav1.0\" x=\"1\" y=\"1\" angle=\"0\" "
+                   "speed=\"0\"/></timestep></fcd-export>\n");
+  std::string row = "{\"step\": 3, \"agent\": 0, \"observation\": [";
+  for (int i = 0; i < 32; ++i) row += i ? ", 0" : "0";
+  write("obs32.jsonl", row + "], \"action\": [0.5, 0]}\n");
+  expectAll(kPython + " " + kSource + "/evaluation/contact_analysis.py", "contact_analysis: error: ",
+            {{"missing.csv obs.jsonl fcd.xml", "", "No such file"},
+             {"nocols.csv obs.jsonl fcd.xml", "", "not an xpmarl-sumo --events-output CSV"},
+             {"ev.csv obs.jsonl fcd.xml", "", "line 1: not an xpmarl-sumo --obs-output row"},
+             {"ev.csv obs32.jsonl garbage.txt", "", "syntax error"},
+             {"ev.csv obs32.jsonl fcd.xml", "", "lacks agent 0 or vehicle 'bg0'"},
+             {"ev.csv obs32.jsonl fcd.xml --before 0", "", "--before must be at least 1"},
+             {"ev.csv obs32.jsonl fcd.xml --frobnicate", "", "unrecognized arguments"}});
+}
+
 TEST_F(ToolBadInput, PlotLearningCurves) {
   const std::string train = kSource + "/models/seeds/m1_s0_train.csv";
   expectAll(kPython + " " + kSource + "/training/plot_learning_curves.py", "plot_learning_curves: error: ",
