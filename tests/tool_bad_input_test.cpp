@@ -170,6 +170,18 @@ TEST_F(ToolBadInput, ContactAnalysis) {
              {"ev.csv obs32.jsonl fcd.xml --frobnicate", "", "unrecognized arguments"}});
 }
 
+TEST_F(ToolBadInput, StandingReward) {
+  expectAll(kPython + " " + kSource + "/evaluation/standing_reward.py", "standing_reward: error: ",
+            {{"missing.json --controller rule", "", "no such scenario file or name"},
+             {"garbage.txt --controller rule", "", "garbage.txt"},
+             {"cpm_full", "", "--controller"},
+             {"cpm_full --controller m9", "", "argument --controller"},
+             {"cpm_full --controller rule --agents 0", "", "--agents must be at least 1"},
+             {"cpm_full --controller rule --policy x.pt", "", "--policy is for m1 .. m5"},
+             {"cpm_full --controller m2 --policy missing.pt", "", "--policy 'missing.pt': no such file"},
+             {"cpm_full --controller rule --frobnicate", "", "unrecognized arguments"}});
+}
+
 TEST_F(ToolBadInput, PlotLearningCurves) {
   const std::string train = kSource + "/models/seeds/m1_s0_train.csv";
   expectAll(kPython + " " + kSource + "/training/plot_learning_curves.py", "plot_learning_curves: error: ",
