@@ -31,7 +31,8 @@ const std::vector<Field<PpoConfig>>& fields<PpoConfig>() {
       {"minibatch", &C::minibatch}, {"clip", &C::clip},
       {"gamma", &C::gamma},         {"lambda", &C::lambda},
       {"entropy_coef", &C::entropy_coef}, {"critic_coef", &C::critic_coef},
-      {"max_grad_norm", &C::max_grad_norm}, {"decay_lr", &C::decay_lr}};
+      {"max_grad_norm", &C::max_grad_norm}, {"decay_lr", &C::decay_lr},
+      {"normalize_advantage", &C::normalize_advantage}};
   return f;
 }
 

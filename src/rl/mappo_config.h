@@ -20,6 +20,9 @@ struct PpoConfig {
   int minibatch = 512;                    // env-steps per gradient step
   double clip = 0.2, gamma = 0.99, lambda = 0.9, entropy_coef = 1e-4, critic_coef = 1.0, max_grad_norm = 1.0;
   bool decay_lr = true;  // false: lr stays lr_start (the reference's priority optimiser, SPEC 7.3)
+  // Each minibatch's advantages shifted and scaled to mean 0, standard deviation 1 before the clipped
+  // objective (torchrl's ClipPPOLoss(normalize_advantage=True)); the reference leaves it off (SPEC 7.2).
+  bool normalize_advantage = false;
 };
 
 // Actor / critic MLPs and the scale mapping of the actor's output (SPEC 7.1).

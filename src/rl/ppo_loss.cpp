@@ -32,6 +32,12 @@ at::Tensor clippedSurrogateLoss(const at::Tensor& logp_new, const at::Tensor& lo
   return -gain.mean();
 }
 
+at::Tensor normalizedAdvantages(const at::Tensor& advantages) {
+  const at::Tensor a = advantages.detach();
+  if (a.numel() < 2) return a - a.mean();  // one sample has no spread to scale by
+  return (a - a.mean()) / a.std().clamp_min(1e-6);
+}
+
 at::Tensor criticLoss(const at::Tensor& values, const at::Tensor& value_targets, double critic_coef) {
   return critic_coef * at::smooth_l1_loss(values, value_targets.detach(), at::Reduction::Mean, 1.0);
 }
@@ -42,7 +48,9 @@ PpoLossTerms ppoLoss(const at::Tensor& logp_new, const at::Tensor& logp_old, con
   checkSameShape(logp_new, {{"logp_old", &logp_old}, {"advantages", &advantages}, {"entropy", &entropy}});
   checkSameShape(values, {{"value_targets", &value_targets}});
   PpoLossTerms t;
-  t.objective = clippedSurrogateLoss(logp_new, logp_old, advantages, config.clip);
+  t.objective = clippedSurrogateLoss(logp_new, logp_old,
+                                     config.normalize_advantage ? normalizedAdvantages(advantages) : advantages,
+                                     config.clip);
   t.critic = criticLoss(values, value_targets, config.critic_coef);
   t.entropy = -config.entropy_coef * entropy.mean();
   t.total = t.objective + t.critic + t.entropy;

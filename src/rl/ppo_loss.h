@@ -4,6 +4,7 @@
 //
 // Per-sample tensors share one shape [...] (e.g. [minibatch, n_agents]); each term is a mean over it:
 //   objective = -mean(min(r A, clip(r, 1 - eps, 1 + eps) A)),  r = exp(logp_new - logp_old)
+//               (A normalised to mean 0, std 1 over the minibatch first when config.normalize_advantage)
 //   critic    = critic_coef * mean(smooth_l1(V, value_target)),  smooth-L1 with beta 1
 //   entropy   = -entropy_coef * mean(entropy estimate)
 //   total     = objective + critic + entropy
@@ -29,6 +30,8 @@ struct PpoLossTerms {
 
 at::Tensor clippedSurrogateLoss(const at::Tensor& logp_new, const at::Tensor& logp_old,
                                 const at::Tensor& advantages, double clip);
+// (A - mean(A)) / max(std(A), 1e-6) over all of A's elements (torchrl's normalize_advantage); detached.
+at::Tensor normalizedAdvantages(const at::Tensor& advantages);
 at::Tensor criticLoss(const at::Tensor& values, const at::Tensor& value_targets, double critic_coef);
 
 // logp_old, advantages and value_targets are data (detached here); logp_new, entropy and values carry the

@@ -1,5 +1,7 @@
 #include "rl/ppo_loss.h"
 
+#include <cmath>
+
 #include <ATen/ATen.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -44,6 +46,28 @@ TEST(PpoLoss, ComponentsFollowTorchrlsClipPpoLoss) {
   EXPECT_DOUBLE_EQ(t.entropy.item<double>(), -0.5 * 2.5);
   EXPECT_DOUBLE_EQ(t.total.item<double>(), -0.5 + 1.625 - 1.25);
   EXPECT_THROW(ppoLoss(logp, logp.reshape({4}), adv, entropy, values, targets, c), Error);
+}
+
+// normalize_advantage: the objective sees (A - mean) / std over the whole minibatch, so it no longer depends on
+// the advantages' offset or scale; off (the reference), it is the plain objective.
+TEST(PpoLoss, NormalizedAdvantagesMakeTheObjectiveIndependentOfOffsetAndScale) {
+  const at::Tensor adv = at::tensor({1.0, -1.0, 2.0, 0.0}, at::kDouble).reshape({2, 2});
+  const at::Tensor n = normalizedAdvantages(adv);
+  EXPECT_NEAR(n.mean().item<double>(), 0.0, 1e-15);
+  EXPECT_NEAR(n.std().item<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(n[1][0].item<double>(), (2.0 - 0.5) / std::sqrt(5.0 / 3.0), 1e-12);  // unbiased std, as torch's
+  PpoConfig c;
+  c.normalize_advantage = true;
+  const at::Tensor logp_old = at::zeros({2, 2}, at::kDouble);
+  const at::Tensor logp_new = at::tensor({0.1, -0.3, 0.05, 0.25}, at::kDouble).reshape({2, 2});
+  const at::Tensor z = at::zeros({2, 2}, at::kDouble);
+  auto objective = [&](const at::Tensor& a) { return ppoLoss(logp_new, logp_old, a, z, z, z, c).objective.item<double>(); };
+  const double base = objective(adv);
+  EXPECT_NEAR(objective(adv * 7.0 - 30.0), base, 1e-12);  // all negative, much larger: the same objective
+  EXPECT_DOUBLE_EQ(base, clippedSurrogateLoss(logp_new, logp_old, n, 0.2).item<double>());
+  c.normalize_advantage = false;
+  EXPECT_DOUBLE_EQ(objective(adv), clippedSurrogateLoss(logp_new, logp_old, adv, 0.2).item<double>());
+  EXPECT_NE(objective(adv * 7.0 - 30.0), objective(adv));
 }
 
 TEST(PpoLoss, AFewAdamStepsLowerTheLossOnAFixedBatch) {
@@ -123,10 +147,13 @@ TEST(PpoConfigJson, RoundTripsAndNamesUnknownKeysAndBadValues) {
   c.epochs = 7;
   c.decay_lr = false;
   c.lr_end = 3e-6;
+  c.normalize_advantage = true;
   const PpoConfig back = ppoConfigFromJson(toJson(c));
   EXPECT_EQ(toJson(back), toJson(c));
   EXPECT_EQ(back.epochs, 7);
   EXPECT_FALSE(back.decay_lr);
+  EXPECT_TRUE(back.normalize_advantage);
+  EXPECT_FALSE(PpoConfig{}.normalize_advantage);  // the reference's (SPEC 7.2)
   EXPECT_EQ(ppoConfigFromJson(nlohmann::json::object()).minibatch, 512);  // missing keys keep defaults
   try {
     ppoConfigFromJson(nlohmann::json{{"epochs", 3}, {"learning_rate", 1e-3}, {"clip", 1.5}, {"gamma", "high"}});
