@@ -1,15 +1,16 @@
 #!/usr/bin/python3
-"""What a policy saw and did before it ran into a SUMO vehicle (issue 16, docs/RESULTS.md "Waiting against
-crashing"). Reads one xpmarl-sumo run's --events-output, --obs-output and --fcd-output:
+"""What a policy commands, and what it saw and did before it ran into a SUMO vehicle (issues 15 and 16,
+docs/RESULTS.md "Waiting against crashing"). Reads xpmarl-sumo's --obs-output of one or more runs, and with
+--events and --fcd (one run's --events-output and --fcd-output) its contacts:
 
-  evaluation/contact_analysis.py EVENTS.csv OBS.jsonl FCD.xml [--before 10] [--length 0.16] [--standing 0.05]
-                                 [--json OUT]
+  evaluation/contact_analysis.py OBS.jsonl [OBS.jsonl ...] [--events EVENTS.csv --fcd FCD.xml] [--before 10]
+                                 [--length 0.16] [--standing 0.05] [--json OUT]
 
-For every `cav_into_vehicle` contact: over the --before steps before it, whether the struck vehicle was one of
-the agent's two observed neighbours (its centre-to-centre distance, from the FCD, at most the larger of the two
-observed distances, SPEC 4.4 features 20 and 31), whether it stood (below --standing m/s) at the step before,
-and the agent's commanded speed then. Over all agent-steps of the run: percentiles of the commanded speed and
-the share of steps commanding less than --standing (does the policy ever stop?).
+Over all agent-steps of the runs: percentiles of the commanded speed and the share of steps commanding less than
+--standing m/s (does the policy ever stop?). With --events and --fcd, for every `cav_into_vehicle` contact: over
+the --before steps before it, whether the struck vehicle was one of the agent's two observed neighbours (its
+centre-to-centre distance, from the FCD, at most the larger of the two observed distances, SPEC 4.4 features 20
+and 31), whether it stood (below --standing m/s) at the step before, and the agent's commanded speed then.
 
 Alignment (measured on the files themselves, not assumed by xpmarl-sumo's docs): an events row of step s is the
 state of FCD timestep s; an observation row of step s was computed from FCD timestep s - 1 (it is what the
@@ -100,7 +101,14 @@ def percentile(sorted_values, q):
     return sorted_values[lo] + (sorted_values[hi] - sorted_values[lo]) * (k - lo)
 
 
-def analyse(events_path, obs_path, fcd_path, before, length, standing):
+def commanded(obs_paths, standing):
+    commands = sorted(v[2] for path in obs_paths for v in read_obs(path).values())
+    return {"agent_steps": len(commands),
+            "commanded_speed_percentiles": {str(q): percentile(commands, q / 100) for q in (1, 5, 25, 50)},
+            "commanded_below_standing_share": sum(c < standing for c in commands) / len(commands)}
+
+
+def contacts_analysis(events_path, obs_path, fcd_path, before, length, standing):
     contacts = read_contacts(events_path)
     obs = read_obs(obs_path)
     fcd = read_fcd(fcd_path, length / 2)
@@ -124,24 +132,20 @@ def analyse(events_path, obs_path, fcd_path, before, length, standing):
             if k == 1:
                 standing_struck += state[vehicle][2] < standing
                 commanded_before.append(row[2])
-    commands = sorted(v[2] for v in obs.values())
     commanded_before.sort()
     return {
         "events": events_path, "contacts": len(contacts), "steps_checked": checked,
         "struck_observed_share": seen / checked if checked else float("nan"),
         "struck_standing_at_step_before": standing_struck,
         "commanded_speed_at_step_before_median": percentile(commanded_before, 0.5),
-        "commanded_speed_percentiles": {str(q): percentile(commands, q / 100) for q in (1, 5, 25, 50)},
-        "commanded_below_standing_share": sum(c < standing for c in commands) / len(commands),
-        "agent_steps": len(commands),
     }
 
 
 def main():
     p = OneLineParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("events")
-    p.add_argument("obs")
-    p.add_argument("fcd")
+    p.add_argument("obs", nargs="+")
+    p.add_argument("--events")
+    p.add_argument("--fcd")
     p.add_argument("--before", type=int, default=10)
     p.add_argument("--length", type=float, default=0.16)
     p.add_argument("--standing", type=float, default=0.05)
@@ -152,12 +156,19 @@ def main():
     for name in ("length", "standing"):
         if not getattr(a, name) > 0:
             p.error(f"--{name} must be positive")
-    r = analyse(a.events, a.obs, a.fcd, a.before, a.length, a.standing)
+    if (a.events is None) != (a.fcd is None):
+        p.error("--events and --fcd go together (the contacts of one run)")
+    if a.events and len(a.obs) != 1:
+        p.error("with --events and --fcd, give that run's one OBS.jsonl")
+    r = {"obs": a.obs}
+    if a.events:
+        r.update(contacts_analysis(a.events, a.obs[0], a.fcd, a.before, a.length, a.standing))
+        print(f"{r['contacts']} cav_into_vehicle contacts; struck vehicle among the 2 observed neighbours in "
+              f"{100 * r['struck_observed_share']:.1f} % of {r['steps_checked']} agent-steps before them; standing "
+              f"at the step before in {r['struck_standing_at_step_before']}; commanded speed then (median) "
+              f"{r['commanded_speed_at_step_before_median']:.2f} m/s")
+    r.update(commanded(a.obs, a.standing))
     pc = r["commanded_speed_percentiles"]
-    print(f"{r['contacts']} cav_into_vehicle contacts; struck vehicle among the 2 observed neighbours in "
-          f"{100 * r['struck_observed_share']:.1f} % of {r['steps_checked']} agent-steps before them; standing at "
-          f"the step before in {r['struck_standing_at_step_before']}; commanded speed then (median) "
-          f"{r['commanded_speed_at_step_before_median']:.2f} m/s")
     print(f"commanded speed over {r['agent_steps']} agent-steps: percentiles 1/5/25/50 {pc['1']:.2f} / {pc['5']:.2f} / "
           f"{pc['25']:.2f} / {pc['50']:.2f} m/s; below {a.standing} m/s in "
           f"{100 * r['commanded_below_standing_share']:.2f} %")

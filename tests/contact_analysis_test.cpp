@@ -1,6 +1,7 @@
 // evaluation/contact_analysis.py on hand-made run files: the struck vehicle counts as observed in a step only when
 // its centre distance (from the FCD's front bumpers) is at most the larger of the two observed neighbour
-// distances of the row the agent acted on; the commanded speeds are read from the observation rows.
+// distances of the row the agent acted on; the commanded speeds are read from the observation rows, of one run or
+// several.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -47,7 +48,7 @@ TEST(ContactAnalysis, AStruckVehicleIsObservedOnlyWithinTheObservedDistances) {
   std::ofstream(dir / "obs.jsonl") << obsRow(1, 0, 0.5, 0.6, 0.8) << obsRow(1, 1, 1, 1, 0.5) << obsRow(2, 0, 0.1, 0.2, 0.7)
                                    << obsRow(2, 1, 1, 1, 0.5) << obsRow(3, 0, 0.2, 0.3, 0.02) << obsRow(3, 1, 1, 1, 0.5);
   const std::string cmd = "/usr/bin/python3 " XPMARL_SOURCE_DIR "/evaluation/contact_analysis.py " +
-                          (dir / "ev.csv").string() + " " + (dir / "obs.jsonl").string() + " " +
+                          (dir / "obs.jsonl").string() + " --events " + (dir / "ev.csv").string() + " --fcd " +
                           (dir / "fcd.xml").string() + " --before 3 --json " + (dir / "out.json").string() +
                           " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
@@ -61,6 +62,16 @@ TEST(ContactAnalysis, AStruckVehicleIsObservedOnlyWithinTheObservedDistances) {
   EXPECT_NEAR(j.at("commanded_below_standing_share").get<double>(), 1.0 / 6.0, 1e-12);
   EXPECT_EQ(j.at("agent_steps"), 6);
   EXPECT_NEAR(j.at("commanded_speed_percentiles").at("50").get<double>(), 0.5, 1e-12);
+  // Without --events and --fcd: the commanded speeds alone, over every file given.
+  const std::string speeds = "/usr/bin/python3 " XPMARL_SOURCE_DIR "/evaluation/contact_analysis.py " +
+                             (dir / "obs.jsonl").string() + " " + (dir / "obs.jsonl").string() + " --json " +
+                             (dir / "speeds.json").string() + " > /dev/null";
+  ASSERT_EQ(std::system(speeds.c_str()), 0);
+  std::ifstream in2(dir / "speeds.json");
+  const nlohmann::json k = nlohmann::json::parse(in2);
+  EXPECT_EQ(k.at("agent_steps"), 12);
+  EXPECT_FALSE(k.contains("contacts"));
+  EXPECT_NEAR(k.at("commanded_below_standing_share").get<double>(), 1.0 / 6.0, 1e-12);
   fs::remove_all(dir);
 }
 

@@ -161,13 +161,16 @@ TEST_F(ToolBadInput, ContactAnalysis) {
   for (int i = 0; i < 32; ++i) row += i ? ", 0" : "0";
   write("obs32.jsonl", row + "], \"action\": [0.5, 0]}\n");
   expectAll(kPython + " " + kSource + "/evaluation/contact_analysis.py", "contact_analysis: error: ",
-            {{"missing.csv obs.jsonl fcd.xml", "", "No such file"},
-             {"nocols.csv obs.jsonl fcd.xml", "", "not an xpmarl-sumo --events-output CSV"},
-             {"ev.csv obs.jsonl fcd.xml", "", "line 1: not an xpmarl-sumo --obs-output row"},
-             {"ev.csv obs32.jsonl garbage.txt", "", "syntax error"},
-             {"ev.csv obs32.jsonl fcd.xml", "", "lacks agent 0 or vehicle 'bg0'"},
-             {"ev.csv obs32.jsonl fcd.xml --before 0", "", "--before must be at least 1"},
-             {"ev.csv obs32.jsonl fcd.xml --frobnicate", "", "unrecognized arguments"}});
+            {{"obs32.jsonl --events missing.csv --fcd fcd.xml", "", "No such file"},
+             {"obs32.jsonl --events nocols.csv --fcd fcd.xml", "", "not an xpmarl-sumo --events-output CSV"},
+             {"obs.jsonl", "", "line 1: not an xpmarl-sumo --obs-output row"},
+             {"missing.jsonl", "", "No such file"},
+             {"obs32.jsonl --events ev.csv --fcd garbage.txt", "", "syntax error"},
+             {"obs32.jsonl --events ev.csv --fcd fcd.xml", "", "lacks agent 0 or vehicle 'bg0'"},
+             {"obs32.jsonl --events ev.csv", "", "--events and --fcd go together"},
+             {"obs32.jsonl obs32.jsonl --events ev.csv --fcd fcd.xml", "", "give that run's one OBS.jsonl"},
+             {"obs32.jsonl --before 0", "", "--before must be at least 1"},
+             {"obs32.jsonl --frobnicate", "", "unrecognized arguments"}});
 }
 
 TEST_F(ToolBadInput, StandingReward) {
