@@ -15,6 +15,7 @@
 #include <sstream>
 #include <vector>
 
+#include <ATen/ATen.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -24,6 +25,7 @@
 #include "io/progress.h"
 #include "mappo_trainer.h"
 #include "rl/blas_core.h"
+#include "rl/tanh_normal.h"
 #include "rl/torch_policy.h"
 #include "rollout_server.h"
 #include "scenario_pool.h"
@@ -41,7 +43,7 @@ const char* kCsvHeader =
     "decision_objective,decision_critic,decision_entropy,decision_grad_norm,"
     "priority_objective,priority_critic,priority_entropy,priority_grad_norm,"
     "decision_lr,priority_lr,decision_first_ratio_deviation,priority_first_ratio_deviation,rollout_seconds,update_seconds,seconds,frames_per_second,"
-    "decision_scale,priority_scale,priority_score_spread,rank_changes";
+    "decision_scale,priority_scale,priority_score_spread,rank_changes,stop_share";
 
 struct Best {
   double reward = -std::numeric_limits<double>::infinity();
@@ -58,7 +60,27 @@ struct BatchStats {
   // M1/M5 (NaN otherwise): the standard deviation of the sampled priority scores across a step's agents, mean
   // over steps; and the share of steps whose rank order differs from the step before (within an episode).
   double score_spread = std::nan(""), rank_changes = std::nan("");
+  // The share of agent-steps whose sampled speed command is below kStopSpeed: does the policy ever stop?
+  double stop_share = std::nan("");
 };
+
+constexpr double kStopSpeed = 0.05;  // m/s, as evaluation/contact_analysis.py's --standing
+
+// The speed commands are the box transform of the sampled latents the fragments keep (rl/tanh_normal.h).
+void summariseStops(const std::vector<Fragment>& batch, BatchStats& s) {
+  const ActionBox box = ActionBox::cpmDecision();
+  const TanhNormal transform(at::zeros({1, box.dims()}), at::ones({1, box.dims()}), box);
+  long rows = 0, stops = 0;
+  for (const Fragment& f : batch) {
+    const std::int64_t n = static_cast<std::int64_t>(f.steps) * f.agents;
+    if (static_cast<std::int64_t>(f.decision_z.size()) != n * box.dims())
+      throw Error("training: a fragment's decision latents do not match its steps and agents");
+    const at::Tensor z = at::from_blob(const_cast<float*>(f.decision_z.data()), {n, box.dims()}, at::kFloat);
+    stops += transform.toAction(z).select(1, 0).lt(kStopSpeed).sum().item<std::int64_t>();
+    rows += n;
+  }
+  if (rows > 0) s.stop_share = static_cast<double>(stops) / static_cast<double>(rows);
+}
 
 void summarisePriorities(const std::vector<Fragment>& batch, BatchStats& s) {
   double spread = 0;
@@ -124,6 +146,7 @@ BatchStats summarise(const std::vector<Fragment>& batch, std::size_t members) {
   }
   if (inside > 0) s.mean_reward_inside /= inside;
   summarisePriorities(batch, s);
+  summariseStops(batch, s);
   return s;
 }
 
@@ -322,7 +345,7 @@ class Run {
           << u.priority.grad_norm << "," << lr_d << "," << lr_p << ","
           << u.decision.first_ratio_deviation << "," << u.priority.first_ratio_deviation << "," << rollout_s << "," << u.seconds << ","
           << iter_s << "," << fps << "," << u.decision.scale << "," << u.priority.scale << "," << st.score_spread
-          << "," << st.rank_changes << "\n";
+          << "," << st.rank_changes << "," << st.stop_share << "\n";
       csv.flush();
       if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
       std::ostringstream detail;

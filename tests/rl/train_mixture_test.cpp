@@ -103,6 +103,9 @@ TEST(TrainMixture, FragmentsOfSeveralScenariosWithSumoTrafficInOneIteration) {
     EXPECT_TRUE(spread > 0.0 && spread < 1.0) << spread;
     const double changes = std::stod(r[column(header, "rank_changes")]);
     EXPECT_TRUE(changes >= 0.0 && changes <= 1.0) << changes;
+    // Fresh networks sample speeds around 0 (tanh of N(0, 1)): about 48 % of them below 0.05 m/s.
+    const double stops = std::stod(r[column(header, "stop_share")]);
+    EXPECT_TRUE(stops > 0.3 && stops < 0.65) << stops;
   }
   EXPECT_TRUE(mixed_iteration) << "no iteration with fragments of the CPM intersection and the generated grid";
   EXPECT_GT(av_endings, 0.0) << "no episode ended by a SUMO-driven vehicle: the traffic is not in the fragments";
