@@ -230,6 +230,9 @@ struct RolloutServer::Impl {
     const pid_t pid = ::fork();
     if (pid < 0) throw Error("cannot start a rollout worker (fork failed)");
     if (pid == 0) {
+      // A group of its own: a Ctrl-C at the learner's terminal asks the learner to stop (train_main.cpp), not
+      // the workers, whose lifetime the learner manages.
+      ::setpgid(0, 0);
       if (def.secret_file.empty())
         ::execl(def.program.c_str(), def.program.c_str(), "worker", "--learner", learner.c_str(), (char*)nullptr);
       else

@@ -3,8 +3,11 @@
 //                [--task-timeout S]
 //   xpmarl-train --resume DIR [--threads N] [--stop-after K] [--workers N] [--listen A:P] [--task-timeout S]
 //   xpmarl-train worker --learner HOST:PORT
+// SIGTERM or SIGINT: stops at the end of the current iteration with a checkpoint (exit 0; --resume continues);
+// a second one ends it at once.
 // Exit codes: 0 done, 2 bad input or a failure the project reports (one line on stderr), 3 an internal error.
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -17,6 +20,19 @@
 #include "train_run.h"
 
 namespace {
+
+// The one process-wide flag a signal handler may set: SIGTERM or SIGINT asks the run to stop at the end of its
+// iteration, with a checkpoint (train_run.h); a second one ends the process at once.
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+void onStopSignal(int sig) {
+  if (g_stop_requested) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  g_stop_requested = 1;
+}
 
 int train(int argc, char** argv) {
   std::string config_path, out, resume, learner, worker_secret;
@@ -96,6 +112,9 @@ int train(int argc, char** argv) {
   options.program = std::filesystem::read_symlink("/proc/self/exe", self_ec).string();
   if (self_ec) options.program = argv[0];
   for (int i = 0; i < argc; ++i) options.command_line += (i ? " " : "") + std::string(argv[i]);
+  options.stop_requested = &g_stop_requested;
+  std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGINT, onStopSignal);
   if (!resume.empty()) {
     options.out_dir = resume;
     xpmarl::resumeTraining(options);

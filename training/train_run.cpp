@@ -355,8 +355,15 @@ class Run {
              << std::setprecision(1) << 100.0 * st.collision_rate << " % of " << st.episodes << " episodes";
       progress.update(k + 1, detail.str());
       const int done = k + 1;
-      if (done % cfg_.checkpoint_every == 0 || new_best || done == total || done == opt_.stop_after)
+      const bool stop = opt_.stop_requested && *opt_.stop_requested;
+      if (done % cfg_.checkpoint_every == 0 || new_best || done == total || done == opt_.stop_after || stop)
         checkpoint();
+      if (stop && done < total) {
+        if (opt_.progress)
+          *opt_.progress << "xpmarl-train: stopped on request after iteration " << k << " (checkpoint "
+                         << done << " written; --resume " << opt_.out_dir << " continues)" << std::endl;
+        break;
+      }
     }
     if (trainer_.iteration() >= total) trainer_.policies().save(path("final_policy.pt"));
     status(trainer_.iteration(), trainer_.iteration() >= total ? "done" : "stopped");

@@ -13,6 +13,7 @@
 //                          that iteration's episodes (the reward was measured with them)
 //   best.json              {"iteration", "mean_episode_reward", ...} of best_policy.pt
 //   final_policy.pt        the policy after the last iteration
+#include <csignal>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -37,6 +38,9 @@ struct TrainOptions {
   std::string secret_file;            // --secret-file: required to listen beyond loopback (rollout_auth.h)
   double handshake_timeout = 10;      // seconds a new connection has to say hello (--handshake-timeout)
   double worker_wait = 600;           // seconds a collection may go without any connected worker (--worker-wait)
+  // Set (to non-zero) from outside, e.g. by a signal handler: the run stops at the end of the iteration it is
+  // in, with a checkpoint, as with --stop-after. Null: never.
+  const volatile std::sig_atomic_t* stop_requested = nullptr;
 };
 
 // Starts a new run in options.out_dir (created; must not hold a run already). Returns the iterations done.
