@@ -185,6 +185,21 @@ TEST_F(ToolBadInput, StandingReward) {
              {"cpm_full --controller rule --frobnicate", "", "unrecognized arguments"}});
 }
 
+TEST_F(ToolBadInput, KeepRun) {
+  fs::create_directories(dir_ / "empty");
+  fs::create_directories(dir_ / "badjson");
+  write("badjson/last_checkpoint.json", "{\"file\": ");
+  fs::create_directories(dir_ / "nockpt");
+  write("nockpt/last_checkpoint.json", "{\"file\": \"checkpoint_000010.pt\", \"iteration\": 10}\n");
+  expectAll(kSource + "/training/keep_run.sh", "keep_run.sh: error: ",
+            {{"", "", "usage: training/keep_run.sh RUN_DIR KEPT_DIR"},
+             {"missing kept", "kept", "'missing' is not a directory"},
+             {"empty kept", "kept", "last_checkpoint.json' is missing"},
+             {"badjson kept", "kept", "is unreadable"},
+             {"nockpt kept", "kept", "'nockpt/checkpoint_000010.pt' (named by last_checkpoint.json) is missing"},
+             {"a b c", "", "got 3 arguments"}});
+}
+
 TEST_F(ToolBadInput, PlotLearningCurves) {
   const std::string train = kSource + "/models/seeds/m1_s0_train.csv";
   expectAll(kPython + " " + kSource + "/training/plot_learning_curves.py", "plot_learning_curves: error: ",

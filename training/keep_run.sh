@@ -7,12 +7,14 @@
 #   cp -r KEPT_DIR /work/runs/NAME && build/xpmarl-train --resume /work/runs/NAME --threads 1 --workers 0
 # (a run resumes exactly: the same rows as if it had never stopped; test TrainResume.*).
 set -euo pipefail
-run=${1:?usage: training/keep_run.sh RUN_DIR KEPT_DIR}
-kept=${2:?usage: training/keep_run.sh RUN_DIR KEPT_DIR}
 fail() { echo "keep_run.sh: error: $*" >&2; exit 2; }
+[[ $# -eq 2 ]] || fail "usage: training/keep_run.sh RUN_DIR KEPT_DIR (got $# arguments)"
+run=$1
+kept=$2
+[[ -d "$run" ]] || fail "'$run' is not a directory"
 [[ -f "$run/last_checkpoint.json" ]] || fail "'$run/last_checkpoint.json' is missing (not a run folder, or no checkpoint yet)"
-ckpt=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["file"])' "$run/last_checkpoint.json") ||
-  fail "'$run/last_checkpoint.json' is unreadable"
+ckpt=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["file"])' "$run/last_checkpoint.json" \
+  2> /dev/null) || fail "'$run/last_checkpoint.json' is unreadable (not the JSON xpmarl-train writes)"
 ckpt=$(basename "$ckpt")
 [[ -f "$run/$ckpt" ]] || fail "'$run/$ckpt' (named by last_checkpoint.json) is missing"
 tmp="$kept.tmp.$$"
