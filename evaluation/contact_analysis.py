@@ -101,16 +101,15 @@ def percentile(sorted_values, q):
     return sorted_values[lo] + (sorted_values[hi] - sorted_values[lo]) * (k - lo)
 
 
-def commanded(obs_paths, standing):
-    commands = sorted(v[2] for path in obs_paths for v in read_obs(path).values())
+def commanded(runs, standing):
+    commands = sorted(v[2] for obs in runs for v in obs.values())
     return {"agent_steps": len(commands),
             "commanded_speed_percentiles": {str(q): percentile(commands, q / 100) for q in (1, 5, 25, 50)},
             "commanded_below_standing_share": sum(c < standing for c in commands) / len(commands)}
 
 
-def contacts_analysis(events_path, obs_path, fcd_path, before, length, standing):
+def contacts_analysis(events_path, obs, fcd_path, before, length, standing):
     contacts = read_contacts(events_path)
-    obs = read_obs(obs_path)
     fcd = read_fcd(fcd_path, length / 2)
     seen = checked = standing_struck = 0
     commanded_before = []
@@ -161,13 +160,14 @@ def main():
     if a.events and len(a.obs) != 1:
         p.error("with --events and --fcd, give that run's one OBS.jsonl")
     r = {"obs": a.obs}
+    runs = [read_obs(path) for path in a.obs]  # each file read once
     if a.events:
-        r.update(contacts_analysis(a.events, a.obs[0], a.fcd, a.before, a.length, a.standing))
+        r.update(contacts_analysis(a.events, runs[0], a.fcd, a.before, a.length, a.standing))
         print(f"{r['contacts']} cav_into_vehicle contacts; struck vehicle among the 2 observed neighbours in "
               f"{100 * r['struck_observed_share']:.1f} % of {r['steps_checked']} agent-steps before them; standing "
               f"at the step before in {r['struck_standing_at_step_before']}; commanded speed then (median) "
               f"{r['commanded_speed_at_step_before_median']:.2f} m/s")
-    r.update(commanded(a.obs, a.standing))
+    r.update(commanded(runs, a.standing))
     pc = r["commanded_speed_percentiles"]
     print(f"commanded speed over {r['agent_steps']} agent-steps: percentiles 1/5/25/50 {pc['1']:.2f} / {pc['5']:.2f} / "
           f"{pc['25']:.2f} / {pc['50']:.2f} m/s; below {a.standing} m/s in "
