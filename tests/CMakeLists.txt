@@ -44,7 +44,7 @@ target_link_libraries(xpmarl_unit_tests PRIVATE xpmarl xpmarl_evaluation GTest::
 xpmarl_test_binary(xpmarl_tests integration 600 ${integration_sources})
 target_link_libraries(xpmarl_tests PRIVATE xpmarl_sumo_cli xpmarl_evaluation GTest::gtest GTest::gtest_main)
 # The program tests (xpmarl_sumo_*, xpmarl_eval_*, program_cli_*) run the built binaries.
-add_dependencies(xpmarl_tests xpmarl-sumo xpmarl-eval xpmarl-train xpmarl-bench-env xpmarl-bench-cosim xpmarl-bench-xp xpmarl-seed-stats)
+add_dependencies(xpmarl_tests xpmarl-sumo xpmarl-eval xpmarl-train xpmarl-imitate xpmarl-bench-env xpmarl-bench-cosim xpmarl-bench-xp xpmarl-seed-stats)
 
 # Tests of the learning code link LibTorch; they live apart so the other test binaries stay torch-free.
 if(TARGET xpmarl_rl)
@@ -52,10 +52,10 @@ if(TARGET xpmarl_rl)
   xpmarl_test_binary(xpmarl_rl_unit_tests unit 60 ${rl_unit_sources})
   target_link_libraries(xpmarl_rl_unit_tests PRIVATE xpmarl_rl xpmarl_training GTest::gtest GTest::gtest_main)
   # The decision-identity test runs the rollout collector in-process and xpmarl-sumo as a binary; the worker
-  # tests run xpmarl-train.
+  # tests run xpmarl-train, the imitation test xpmarl-imitate.
   xpmarl_test_binary(xpmarl_rl_tests integration 600 ${rl_integration_sources})
   target_link_libraries(xpmarl_rl_tests PRIVATE xpmarl_rl xpmarl_training GTest::gtest GTest::gtest_main)
-  add_dependencies(xpmarl_rl_tests xpmarl-sumo xpmarl-train)
+  add_dependencies(xpmarl_rl_tests xpmarl-sumo xpmarl-train xpmarl-imitate)
 endif()
 
 # The Python module's tests (pytest, Debian python3-pytest), one CTest test per file, in the integration lane.

@@ -1,4 +1,4 @@
-// Bad input for the newer programs and scripts (issue 19): xpmarl-generate, xpmarl-seed-stats,
+// Bad input for the newer programs and scripts (issue 19): xpmarl-generate, xpmarl-seed-stats, xpmarl-imitate,
 // training/import_sigmarl.py, training/export_reftrain_policy.py, training/plot_learning_curves.py, evaluation/plot_eval.py, plot_density.py,
 // compare_events.py, queue_exposure.py and xpmarl-eval --scenario on a generated folder. Each case: exit code 2, one line on
 // stderr that starts with the program's prefix, and no output left behind.
@@ -269,6 +269,19 @@ TEST_F(ToolBadInput, XpmarlGenerate) {
              {"--type grid --out g --vehicles-per-km -1", "g", "must be >= 0"},
              {"--type grid --out g --lanes 0", "g", "--lanes"},
              {"--type grid --out /proc/g", "", "/proc/g"}});
+}
+
+TEST_F(ToolBadInput, XpmarlImitate) {
+  const std::string cfg = kSource + "/training/configs/m2.json";
+  expectAll(kBinary + "/xpmarl-imitate", "xpmarl-imitate: error: ",
+            {{"--config missing.json --out o", "o", "missing.json"},
+             {"--config truncated.json --out o", "o", "truncated.json"},
+             {"--config list.json --out o", "o", "list.json"},
+             {"--config " + cfg + " --out o --iterations 0", "o", "--iterations"},
+             {"--config " + cfg + " --out o --lr -1", "o", "--lr"},
+             {"--config " + cfg + " --out o --epochs abc", "o", "--epochs"},
+             {"--config " + cfg + " --out o --bogus", "o", "bogus"},
+             {"--config " + cfg, "", "--out"}});
 }
 
 TEST_F(ToolBadInput, XpmarlSeedStats) {

@@ -1,9 +1,15 @@
 #include "fragment_collector.h"
 
+#include <ATen/ATen.h>
+
+#include "controller.h"
 #include "core/seed.h"
 #include "env/xp_env.h"
+#include "rl/mappo_config.h"
+#include "rl/tanh_normal.h"
 #include "rl/torch_policy.h"
 #include "scenario_mixture.h"
+#include "teacher_policy.h"
 #include "xp/decision_pipeline.h"
 
 namespace xpmarl {
@@ -67,7 +73,26 @@ FragmentCollector::~FragmentCollector() = default;
 std::string FragmentCollector::sumoVersion() const { return impl_->env->sim().sumo().version(); }
 int FragmentCollector::agentCount() const { return impl_->env->agentCount(); }
 
-Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index) {
+namespace {
+
+// The latents of a teacher's commands [steps * agents * 2] (fragment_collector.h: clamped to kTeacherTanhLimit).
+std::vector<float> teacherLatents(const std::vector<double>& commands) {
+  const ActionBox box = ActionBox::cpmDecision();
+  at::Tensor a = at::empty({static_cast<int64_t>(commands.size() / 2), 2}, at::kDouble);
+  std::copy(commands.begin(), commands.end(), a.data_ptr<double>());
+  for (int64_t d = 0; d < 2; ++d) {
+    const double mid = 0.5 * (box.high[d] + box.low[d]), half = 0.5 * (box.high[d] - box.low[d]);
+    a.select(1, d).clamp_(mid - kTeacherTanhLimit * half, mid + kTeacherTanhLimit * half);
+  }
+  const TanhNormal unit(at::zeros({2}, at::kFloat), at::ones({2}, at::kFloat), box);
+  const at::Tensor z = unit.toLatent(a.to(at::kFloat)).contiguous();
+  return std::vector<float>(z.data_ptr<float>(), z.data_ptr<float>() + z.numel());
+}
+
+}  // namespace
+
+Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index,
+                                    Controller* teacher, bool teacher_drives) {
   Impl& m = *impl_;
   const TrainConfig& cfg = m.config;
   const std::uint64_t seed = fragmentSeed(cfg.seed, iteration, index);
@@ -78,6 +103,21 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
   def.noise.reference_layout_quirk = cfg.noise_reference_layout;
   Sampler act(policies, def, seed), bootstrap(policies, def, deriveSeed(seed, {kBootstrapStream}));
   const bool prio = usesPriorityPolicy(def.variant);
+  TeacherDecisionPolicy teacher_policy(decisionObservationSize(def.variant));
+  std::unique_ptr<DecisionPipeline> teaching =
+      teacher ? std::make_unique<DecisionPipeline>(def, teacher_policy, act.priority.get(), seed) : nullptr;
+  std::vector<double> teacher_commands;  // the labels, [steps, agents, 2]
+  // The executed decision; with a teacher, its commands for this state are appended to teacher_commands when
+  // `label` (the played-on steps after the fragment are not labelled).
+  auto decide = [&](const EnvStep& before, bool label) {
+    if (!teacher) return act.pipeline.decide(before.observations, before.neighbours);
+    const std::vector<CavCommand> commands = teacher->act(env);
+    if (label)
+      for (const CavCommand& c : commands) teacher_commands.insert(teacher_commands.end(), {c.speed, c.steering});
+    if (!teacher_drives) return act.pipeline.decide(before.observations, before.neighbours);
+    teacher_policy.setCommands(commands);
+    return teaching->decide(before.observations, before.neighbours);
+  };
 
   const int n = env.agentCount();
   Fragment f;
@@ -104,10 +144,12 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
   int length = 0;
   for (int t = 0; t < f.steps; ++t) {
     const EnvStep& before = env.last();
-    const Decision d = act.pipeline.decide(before.observations, before.neighbours);
+    const Decision d = decide(before, true);
     append(f.decision_obs, d.observations);
-    f.decision_z.insert(f.decision_z.end(), act.decision.latents().begin(), act.decision.latents().end());
-    f.decision_logp.insert(f.decision_logp.end(), act.decision.logProbs().begin(), act.decision.logProbs().end());
+    if (!teacher) {
+      f.decision_z.insert(f.decision_z.end(), act.decision.latents().begin(), act.decision.latents().end());
+      f.decision_logp.insert(f.decision_logp.end(), act.decision.logProbs().begin(), act.decision.logProbs().end());
+    }
     if (prio) {
       append(f.priority_obs, before.observations);
       f.priority_z.insert(f.priority_z.end(), act.priority->latents().begin(), act.priority->latents().end());
@@ -164,8 +206,7 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
   // episodes that end inside the fragment would leave out the long ones.
   if (!env.last().done) {
     for (bool done = false; !done;) {
-      const EnvStep& before = env.last();
-      const Decision d = act.pipeline.decide(before.observations, before.neighbours);
+      const Decision d = decide(env.last(), false);
       std::vector<CavCommand> actions(n);
       for (int i = 0; i < n; ++i) actions[i] = {d.actions(i, 0), d.actions(i, 1)};
       const EnvStep& s = env.step(actions);
@@ -184,6 +225,10 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
         f.episodes.push_back(e);
       }
     }
+  }
+  if (teacher) {
+    f.decision_z = teacherLatents(teacher_commands);
+    f.decision_logp.assign(L * n, 0.0f);
   }
   return f;
 }

@@ -9,6 +9,14 @@
 // and (run seed, k, f). Its scenario is drawn from the config's mixture (scenario_mixture.h): the collector
 // keeps one environment (one SUMO per process) and builds it anew when a fragment draws another member, and for
 // every fragment with SUMO-driven vehicles (their state would otherwise carry over from the previous fragment).
+//
+// With a teacher (behaviour cloning, imitation_run.h) every step's decision_z holds the latents of the teacher's
+// commands for the state, clamped to |tanh z| <= kTeacherTanhLimit so that commands on the box's edge (the
+// rule-based controller's cruise speed is the speed bound) keep finite latents, and decision_logp is 0. Who
+// drives: the teacher (its commands are executed and the pipeline propagates them into the action slots; M1/M5
+// rank by the sampled priority actor as usual), or the policy (sampled actions executed and propagated as
+// without a teacher, the teacher only labels the states the policy reaches: DAgger). The rest of the fragment
+// is as without a teacher.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,14 +27,18 @@
 
 namespace xpmarl {
 
+class Controller;
 class PolicySet;
+
+constexpr double kTeacherTanhLimit = 0.995;  // |z| <= atanh(0.995) = 2.99
 
 class FragmentCollector {
  public:
   // Loads every member's scenario (throws ConfigError as trainingEnvDefs) and starts the first member's SUMO.
   explicit FragmentCollector(const TrainConfig& config);
   ~FragmentCollector();
-  Fragment collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index);
+  Fragment collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index,
+                   Controller* teacher = nullptr, bool teacher_drives = true);
   std::string sumoVersion() const;
   int agentCount() const;  // the same for every member
 

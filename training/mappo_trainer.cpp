@@ -8,6 +8,7 @@
 #include <ATen/ATen.h>
 #include <torch/types.h>
 
+#include "batch_stats.h"
 #include "core/error.h"
 #include "core/seed.h"
 #include "env/observation.h"
@@ -108,6 +109,7 @@ struct MappoTrainer::Impl {
   CentralCritic decision_critic{nullptr}, priority_critic{nullptr};
   std::unique_ptr<PpoOptimizer> decision_opt, priority_opt;
   at::Generator generator;  // minibatch order and entropy samples
+  std::unique_ptr<PpoOptimizer> imitation_opt;  // imitate(): the decision actor alone, built at its first call
 
   Impl(const TrainConfig& c, int n, int t)
       : config(c),
@@ -346,6 +348,81 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
   if (!usesPriorityPolicy(m.config.variant())) stats.priority.scale = std::nan("");  // no priority actor
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
+}
+
+namespace {
+
+// The decision observations and latents of fragments of one shape, flattened over (fragment, step).
+std::pair<at::Tensor, at::Tensor> teacherData(const std::vector<Fragment>& data, int64_t n) {
+  if (data.empty()) throw Error("imitation: no fragments");
+  const int64_t L = data.front().steps, W = data.front().decision_width;
+  for (const Fragment& f : data)
+    if (f.steps != L || f.agents != n || f.decision_width != W) throw Error("imitation: fragments of different shapes");
+  const int64_t N = static_cast<int64_t>(data.size()) * L;
+  return {stack(data, &Fragment::decision_obs, {N, n, W}), stack(data, &Fragment::decision_z, {N, n, 2})};
+}
+
+}  // namespace
+
+ImitationStats MappoTrainer::imitationFit(const std::vector<Fragment>& batch) {
+  Impl& m = *impl_;
+  IntraOpThreads scope(m.threads, m.threads);
+  const auto [obs, z] = teacherData(batch, m.n_agents);
+  PolicyWeights& w = m.policies.weights();
+  torch::NoGradGuard no_grad;
+  const NormalParams p = w.decision->forward(obs);
+  const TanhNormal dist(p.loc, p.scale, w.decision_box);
+  const at::Tensor error = (dist.mode() - dist.toAction(z)).abs().reshape({-1, 2}).mean(0);
+  ImitationStats stats;
+  stats.nll = -dist.logProbOfLatent(z).mean().item<double>();
+  stats.speed_error = error[0].item<double>();
+  stats.steering_error = error[1].item<double>();
+  const at::Tensor teacher_speed = dist.toAction(z).select(-1, 0);
+  const at::Tensor stops = teacher_speed.lt(kStopSpeed);
+  stats.stop_speed_error = stops.any().item<bool>()
+                               ? (dist.mode().select(-1, 0) - teacher_speed).abs().masked_select(stops).mean().item<double>()
+                               : std::nan("");
+  stats.scale = p.scale.mean().item<double>();
+  return stats;
+}
+
+double MappoTrainer::imitate(const std::vector<Fragment>& data, int minibatches, double lr, double stop_weight) {
+  Impl& m = *impl_;
+  const auto start = std::chrono::steady_clock::now();
+  if (minibatches < 1 || !(lr > 0) || !(stop_weight > 0))
+    throw Error("imitation: need minibatches >= 1, lr > 0 and stop_weight > 0");
+  PolicyWeights& w = m.policies.weights();
+  if (!m.imitation_opt) {
+    PpoConfig pc = m.config.ppo;
+    pc.lr_start = pc.lr_end = lr;
+    pc.decay_lr = false;
+    m.imitation_opt = std::make_unique<PpoOptimizer>(parametersOf({w.decision.get()}), pc);
+  }
+  IntraOpThreads scope(m.threads, m.threads);
+  const auto [obs, z] = teacherData(data, m.n_agents);
+  const int64_t N = obs.size(0), mb = std::min<int64_t>(m.config.ppo.minibatch, N);
+  at::Tensor perm;
+  int64_t next = N;  // the next unused position of perm
+  for (int s = 0; s < minibatches; ++s) {
+    if (next + mb > N) {
+      perm = at::randperm(N, m.generator, at::TensorOptions().dtype(at::kLong));
+      next = 0;
+    }
+    const at::Tensor idx = perm.narrow(0, next, mb);
+    next += mb;
+    const NormalParams p = w.decision->forward(obs.index_select(0, idx));
+    const TanhNormal dist(p.loc, p.scale, w.decision_box);
+    const at::Tensor zi = z.index_select(0, idx);
+    const at::Tensor logp = dist.logProbOfLatent(zi);
+    if (stop_weight == 1.0) {
+      m.imitation_opt->step(-logp.mean());
+    } else {
+      const at::Tensor weight = at::where(dist.toAction(zi).select(-1, 0).lt(kStopSpeed),
+                                          at::full_like(logp, stop_weight), at::ones_like(logp));
+      m.imitation_opt->step(-(weight * logp).sum() / weight.sum());
+    }
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void MappoTrainer::saveCheckpoint(const std::string& path) const {

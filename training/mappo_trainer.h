@@ -40,6 +40,16 @@ struct StageStats {
   double scale = 0;
 };
 
+// How well the decision actor fits a teacher's commands (imitationFit()).
+struct ImitationStats {
+  double nll = 0;             // mean -log p of the teacher's commands per agent-step (TanhNormal, nats)
+  double speed_error = 0;     // mean |mode - teacher| of the speed command, m/s
+  // The same over the agent-steps where the teacher stops (commands below kStopSpeed, batch_stats.h); NaN if none.
+  double stop_speed_error = 0;
+  double steering_error = 0;  // the same for steering, rad
+  double scale = 0;           // the decision actor's mean pre-tanh standard deviation
+};
+
 struct UpdateStats {
   StageStats decision, priority;
   double seconds = 0;
@@ -54,6 +64,15 @@ class MappoTrainer {
   PolicySet& policies();
   // Fragments of one iteration, all collected with the current weights, in index order.
   UpdateStats update(const std::vector<Fragment>& batch);
+  // Behaviour cloning (imitation_run.h) on fragments whose decision latents are a teacher's commands
+  // (fragment_collector.h): `minibatches` Adam steps at the constant rate lr on the decision actor alone, each
+  // on ppo.minibatch steps (all agents of a step) drawn without replacement from all of `data`, minimising
+  // -log p of the teacher's latents (gradient clipped to ppo.max_grad_norm), each agent-step weighted 1, or
+  // stop_weight where the teacher stops (a weighted mean; stop_weight 1: the plain likelihood). The critics, the
+  // priority actor, the PPO optimisers and iteration() are untouched. Returns the seconds it took.
+  double imitate(const std::vector<Fragment>& data, int minibatches, double lr, double stop_weight = 1.0);
+  // The current decision actor against the teacher's commands in `batch`, without changing anything.
+  ImitationStats imitationFit(const std::vector<Fragment>& batch);
   void endIteration();  // lr schedule step; iteration() advances
   std::int64_t iteration() const;
   double decisionLearningRate() const;

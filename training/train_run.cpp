@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -15,9 +14,9 @@
 #include <sstream>
 #include <vector>
 
-#include <ATen/ATen.h>
 #include <nlohmann/json.hpp>
 
+#include "batch_stats.h"
 #include "core/error.h"
 #include "env/xp_env.h"
 #include "fragment_collector.h"
@@ -25,11 +24,9 @@
 #include "io/progress.h"
 #include "mappo_trainer.h"
 #include "rl/blas_core.h"
-#include "rl/tanh_normal.h"
 #include "rl/torch_policy.h"
 #include "rollout_server.h"
 #include "scenario_pool.h"
-#include "xp/priority_ranker.h"
 
 namespace fs = std::filesystem;
 
@@ -49,106 +46,6 @@ struct Best {
   double reward = -std::numeric_limits<double>::infinity();
   int iteration = -1;
 };
-
-struct BatchStats {
-  int episodes = 0;
-  double mean_reward = 0, collision_rate = 0, mean_length = 0;
-  double agent_agent = 0, agent_lane = 0, agent_vehicle = 0;  // episodes ended by each kind, per episode
-  std::vector<int> fragments_per_scenario;                     // by mixture member
-  double background = 0;                                       // SUMO-driven vehicles per fragment (mean)
-  double mean_reward_inside = 0;  // episodes that ended inside their fragment only (biased short: not selected on)
-  // M1/M5 (NaN otherwise): the standard deviation of the sampled priority scores across a step's agents, mean
-  // over steps; and the share of steps whose rank order differs from the step before (within an episode).
-  double score_spread = std::nan(""), rank_changes = std::nan("");
-  // The share of agent-steps whose sampled speed command is below kStopSpeed: does the policy ever stop?
-  double stop_share = std::nan("");
-};
-
-constexpr double kStopSpeed = 0.05;  // m/s, as evaluation/contact_analysis.py's --standing
-
-// The speed commands are the box transform of the sampled latents the fragments keep (rl/tanh_normal.h).
-void summariseStops(const std::vector<Fragment>& batch, BatchStats& s) {
-  const ActionBox box = ActionBox::cpmDecision();
-  const TanhNormal transform(at::zeros({1, box.dims()}), at::ones({1, box.dims()}), box);
-  long rows = 0, stops = 0;
-  for (const Fragment& f : batch) {
-    const std::int64_t n = static_cast<std::int64_t>(f.steps) * f.agents;
-    if (static_cast<std::int64_t>(f.decision_z.size()) != n * box.dims())
-      throw Error("training: a fragment's decision latents do not match its steps and agents");
-    const at::Tensor z = at::from_blob(const_cast<float*>(f.decision_z.data()), {n, box.dims()}, at::kFloat);
-    stops += transform.toAction(z).select(1, 0).lt(kStopSpeed).sum().item<std::int64_t>();
-    rows += n;
-  }
-  if (rows > 0) s.stop_share = static_cast<double>(stops) / static_cast<double>(rows);
-}
-
-void summarisePriorities(const std::vector<Fragment>& batch, BatchStats& s) {
-  double spread = 0;
-  long steps = 0, compared = 0, changed = 0;
-  for (const Fragment& f : batch) {
-    if (!f.has_priority || f.agents < 1) continue;
-    std::vector<int> previous;
-    std::vector<double> scores(static_cast<std::size_t>(f.agents));
-    for (int t = 0; t < f.steps; ++t) {
-      double mean = 0, sq = 0;
-      for (int a = 0; a < f.agents; ++a) {
-        scores[a] = std::tanh(f.priority_z[static_cast<std::size_t>(t) * f.agents + a]);  // the score box (-1, 1)
-        mean += scores[a] / f.agents;
-      }
-      for (double v : scores) sq += (v - mean) * (v - mean);
-      spread += std::sqrt(sq / f.agents);
-      ++steps;
-      std::vector<int> rank = rankByPriority(scores);
-      const bool continues = t > 0 && !f.terminated[static_cast<std::size_t>(t - 1)] &&
-                             !f.truncated[static_cast<std::size_t>(t - 1)];
-      if (continues) {
-        ++compared;
-        changed += rank != previous;
-      }
-      previous = std::move(rank);
-    }
-  }
-  if (steps > 0) s.score_spread = spread / static_cast<double>(steps);
-  if (compared > 0) s.rank_changes = static_cast<double>(changed) / static_cast<double>(compared);
-}
-
-BatchStats summarise(const std::vector<Fragment>& batch, std::size_t members) {
-  BatchStats s;
-  s.fragments_per_scenario.assign(members, 0);
-  int inside = 0;
-  for (const Fragment& f : batch) {
-    if (f.scenario < 0 || static_cast<std::size_t>(f.scenario) >= members)
-      throw Error("training: a fragment of scenario " + std::to_string(f.scenario) + ", the mixture has " +
-                  std::to_string(members));
-    ++s.fragments_per_scenario[static_cast<std::size_t>(f.scenario)];
-    s.background += static_cast<double>(f.background) / static_cast<double>(batch.size());
-    for (const EpisodeStat& e : f.episodes) {
-      ++s.episodes;
-      s.mean_reward += e.mean_agent_return;
-      s.collision_rate += e.collided ? 1.0 : 0.0;
-      s.agent_agent += e.agent_agent ? 1.0 : 0.0;
-      s.agent_lane += e.agent_lane ? 1.0 : 0.0;
-      s.agent_vehicle += e.agent_vehicle ? 1.0 : 0.0;
-      s.mean_length += e.length;
-      if (!e.played_on) {
-        ++inside;
-        s.mean_reward_inside += e.mean_agent_return;
-      }
-    }
-  }
-  if (s.episodes > 0) {
-    s.mean_reward /= s.episodes;
-    s.collision_rate /= s.episodes;
-    s.agent_agent /= s.episodes;
-    s.agent_lane /= s.episodes;
-    s.agent_vehicle /= s.episodes;
-    s.mean_length /= s.episodes;
-  }
-  if (inside > 0) s.mean_reward_inside /= inside;
-  summarisePriorities(batch, s);
-  summariseStops(batch, s);
-  return s;
-}
 
 // "a;b;c": one CSV field.
 std::string joined(const std::vector<int>& v) {
@@ -171,13 +68,6 @@ nlohmann::json readJson(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw Error("'" + path + "': not valid JSON (" + e.what() + ")");
   }
-}
-
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
 }
 
 class Run {

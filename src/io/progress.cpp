@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 namespace xpmarl {
 
@@ -66,6 +67,13 @@ std::string formatDuration(double s) {
     std::snprintf(buf, sizeof buf, "%ldm%02lds", v / 60, v % 60);
   else
     std::snprintf(buf, sizeof buf, "%ldh%02ldm%02lds", v / 3600, (v % 3600) / 60, v % 60);
+  return buf;
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buf;
 }
 

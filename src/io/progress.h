@@ -44,5 +44,7 @@ class ProgressLine {
 
 // Seconds as "4.2 s", "3m07s" or "1h02m07s"; "?" for an unknown (negative or infinite) time.
 std::string formatDuration(double seconds);
+// The wall-clock time now in UTC, ISO 8601 to the second ("2026-12-19T04:50:00Z"), for a job's records.
+std::string utcNow();
 
 }  // namespace xpmarl
