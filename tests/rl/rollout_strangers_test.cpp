@@ -1,4 +1,4 @@
-// Who may connect to a learner (issue 19): a learner with a secret, its own two workers, and strangers on the
+// Who may connect to a learner (issue 19): a learner with a secret, two workers, and strangers on the
 // same port: a peer without the secret, one with a wrong secret, a replayed handshake, an oversized first frame,
 // a silent peer and 200 rapid connects. Each is closed with its logged reason, and the run ends with the
 // weights of the undisturbed in-process run. Without a secret the learner refuses a non-loopback address.
@@ -120,11 +120,13 @@ TEST(RolloutStrangers, AreClosedWithAReasonAndTheRunGoesOnUnharmed) {
   ASSERT_EQ(runTrain("--workers 0 --config " + cfg.string() + " --out " + quiet.string(), base / "quiet.log"), 0)
       << readFile(base / "quiet.log");
 
+  // The learner waits for remote workers, which the test starts only once the strangers are done: the run
+  // cannot end (and close its port) while they are still knocking, however fast the machine.
   const fs::path busy = base / "busy", log = base / "busy.log";
-  const pid_t learner =
-      xpmarl::test::startProgram({kTrain, "--workers", "2", "--secret-file", secret.string(), "--handshake-timeout", "1",
-                                  "--config", cfg.string(), "--out", busy.string()},
-                                 log);
+  const pid_t learner = xpmarl::test::startProgram(
+      {kTrain, "--workers", "0", "--listen", "127.0.0.1:0", "--secret-file", secret.string(), "--handshake-timeout",
+       "1", "--worker-wait", "60", "--config", cfg.string(), "--out", busy.string()},
+      log);
   int port = 0;
   const std::regex listening("rollout: listening on 127\\.0\\.0\\.1:([0-9]+)");
   for (int i = 0; i < 600 && port == 0; ++i) {
@@ -189,9 +191,19 @@ TEST(RolloutStrangers, AreClosedWithAReasonAndTheRunGoesOnUnharmed) {
   }
   EXPECT_GT(connected, 0);
 
+  std::vector<pid_t> workers;
+  for (int w = 0; w < 2; ++w)
+    workers.push_back(xpmarl::test::startProgram({kTrain, "worker", "--learner", "127.0.0.1:" + std::to_string(port),
+                                                  "--secret-file", secret.string()},
+                                                 base / ("worker" + std::to_string(w) + ".log")));
   int status = 0;
   ASSERT_EQ(::waitpid(learner, &status, 0), learner);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(log);
+  for (const pid_t w : workers) {
+    int worker_status = 0;
+    ASSERT_EQ(::waitpid(w, &worker_status, 0), w);
+    EXPECT_TRUE(WIFEXITED(worker_status) && WEXITSTATUS(worker_status) == 0);
+  }
   const std::string text = readFile(log);
   for (const char* reason :
        {"the first frame is not the handshake response", "wrong handshake response", "a first frame of 8388608 bytes",
