@@ -12,20 +12,23 @@
 namespace xpmarl {
 namespace {
 
-// The speed commands are the box transform of the sampled latents the fragments keep (rl/tanh_normal.h).
-void summariseStops(const std::vector<Fragment>& batch, BatchStats& s) {
+// The share of the speed commands below kStopSpeed: the box transform of the latents in `field` (rl/tanh_normal.h).
+// NaN where no fragment carries them.
+double stopShare(const std::vector<Fragment>& batch, std::vector<float> Fragment::*field) {
   const ActionBox box = ActionBox::cpmDecision();
   const TanhNormal transform(at::zeros({1, box.dims()}), at::ones({1, box.dims()}), box);
   long rows = 0, stops = 0;
   for (const Fragment& f : batch) {
+    const std::vector<float>& z = f.*field;
+    if (z.empty()) continue;
     const std::int64_t n = static_cast<std::int64_t>(f.steps) * f.agents;
-    if (static_cast<std::int64_t>(f.decision_z.size()) != n * box.dims())
-      throw Error("training: a fragment's decision latents do not match its steps and agents");
-    const at::Tensor z = at::from_blob(const_cast<float*>(f.decision_z.data()), {n, box.dims()}, at::kFloat);
-    stops += transform.toAction(z).select(1, 0).lt(kStopSpeed).sum().item<std::int64_t>();
+    if (static_cast<std::int64_t>(z.size()) != n * box.dims())
+      throw Error("training: a fragment's latents do not match its steps and agents");
+    const at::Tensor t = at::from_blob(const_cast<float*>(z.data()), {n, box.dims()}, at::kFloat);
+    stops += transform.toAction(t).select(1, 0).lt(kStopSpeed).sum().item<std::int64_t>();
     rows += n;
   }
-  if (rows > 0) s.stop_share = static_cast<double>(stops) / static_cast<double>(rows);
+  return rows > 0 ? static_cast<double>(stops) / static_cast<double>(rows) : std::nan("");
 }
 
 void summarisePriorities(const std::vector<Fragment>& batch, BatchStats& s) {
@@ -94,7 +97,8 @@ BatchStats summarise(const std::vector<Fragment>& batch, std::size_t members) {
   }
   if (inside > 0) s.mean_reward_inside /= inside;
   summarisePriorities(batch, s);
-  summariseStops(batch, s);
+  s.stop_share = stopShare(batch, &Fragment::decision_z);
+  s.teacher_stop_share = stopShare(batch, &Fragment::teacher_z);
   return s;
 }
 

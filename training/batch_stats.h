@@ -22,6 +22,8 @@ struct BatchStats {
   double score_spread = std::nan(""), rank_changes = std::nan("");
   // The share of agent-steps whose sampled speed command is below kStopSpeed: does the policy ever stop?
   double stop_share = std::nan("");
+  // The same for the teacher's commands where the fragments carry them (teacher_z); NaN otherwise.
+  double teacher_stop_share = std::nan("");
 };
 
 constexpr double kStopSpeed = 0.05;  // m/s, as evaluation/contact_analysis.py's --standing

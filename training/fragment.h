@@ -9,6 +9,8 @@
 //   decision_logp, priority_logp [steps, agents]  the log-probabilities of those latents as the rollout's
 //                                                  policy computed them (diagnostic: the PPO ratio's start)
 //   rewards      [steps, agents]                  per-agent env rewards (SPEC §5; not shared)
+//   teacher_z    [steps, agents, 2]               with a teacher only (fragment_collector.h): the latents of the
+//                                                  teacher's commands for the states of the fragment; empty otherwise
 // Per step: terminated (no future: a collision ends the episode, or any end when time limits are
 // treated as terminal) and truncated (bootstrap on V of the observation after the step: a time limit, or the
 // fragment's end). Bootstrap observations are stored for every truncated step, in step order.
@@ -34,6 +36,7 @@ struct Fragment {
   bool has_priority = false;
   std::vector<float> decision_obs, decision_z, priority_obs, priority_z, rewards;
   std::vector<float> decision_logp, priority_logp;
+  std::vector<float> teacher_z;
   std::vector<std::uint8_t> terminated, truncated;
   std::vector<int> bootstrap_steps;                       // steps with truncated = 1
   std::vector<float> bootstrap_decision_obs, bootstrap_priority_obs;  // [bootstraps, agents, width]

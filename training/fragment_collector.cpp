@@ -3,6 +3,7 @@
 #include <ATen/ATen.h>
 
 #include "controller.h"
+#include "rule_based_controller.h"
 #include "core/seed.h"
 #include "env/xp_env.h"
 #include "rl/mappo_config.h"
@@ -47,8 +48,12 @@ struct FragmentCollector::Impl {
   std::vector<EnvDef> members;
   std::unique_ptr<XpEnv> env;
   int member = -1, background = 0;  // what env runs
+  std::unique_ptr<RuleBasedController> guide;  // the labeller of config.teacher_guidance
 
-  Impl(const TrainConfig& c) : config(c), members(trainingEnvDefs(c)) { use({0, 0}, 0); }
+  Impl(const TrainConfig& c) : config(c), members(trainingEnvDefs(c)) {
+    if (c.teacher_guidance.enabled()) guide = std::make_unique<RuleBasedController>();
+    use({0, 0}, 0);
+  }
 
   // One SUMO per process: the old environment is closed before the next one starts. A member without traffic
   // of ours keeps its SUMO from fragment to fragment (a reset places every agent anew); one with traffic or a
@@ -92,8 +97,10 @@ std::vector<float> teacherLatents(const std::vector<double>& commands) {
 }  // namespace
 
 Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index,
-                                    Controller* teacher, bool teacher_drives) {
+                                    Controller* given_teacher, bool given_teacher_drives) {
   Impl& m = *impl_;
+  Controller* const teacher = given_teacher ? given_teacher : m.guide.get();
+  const bool teacher_drives = given_teacher && given_teacher_drives;
   const TrainConfig& cfg = m.config;
   const std::uint64_t seed = fragmentSeed(cfg.seed, iteration, index);
   const ScenarioDraw draw = drawScenario(cfg, iteration, index);
@@ -146,7 +153,7 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
     const EnvStep& before = env.last();
     const Decision d = decide(before, true);
     append(f.decision_obs, d.observations);
-    if (!teacher) {
+    if (!teacher_drives) {
       f.decision_z.insert(f.decision_z.end(), act.decision.latents().begin(), act.decision.latents().end());
       f.decision_logp.insert(f.decision_logp.end(), act.decision.logProbs().begin(), act.decision.logProbs().end());
     }
@@ -226,8 +233,9 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
       }
     }
   }
-  if (teacher) {
-    f.decision_z = teacherLatents(teacher_commands);
+  if (teacher) f.teacher_z = teacherLatents(teacher_commands);
+  if (teacher_drives) {
+    f.decision_z = f.teacher_z;
     f.decision_logp.assign(L * n, 0.0f);
   }
   return f;

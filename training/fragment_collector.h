@@ -10,13 +10,15 @@
 // keeps one environment (one SUMO per process) and builds it anew when a fragment draws another member, and for
 // every fragment with SUMO-driven vehicles (their state would otherwise carry over from the previous fragment).
 //
-// With a teacher (behaviour cloning, imitation_run.h) every step's decision_z holds the latents of the teacher's
-// commands for the state, clamped to |tanh z| <= kTeacherTanhLimit so that commands on the box's edge (the
-// rule-based controller's cruise speed is the speed bound) keep finite latents, and decision_logp is 0. Who
-// drives: the teacher (its commands are executed and the pipeline propagates them into the action slots; M1/M5
-// rank by the sampled priority actor as usual), or the policy (sampled actions executed and propagated as
-// without a teacher, the teacher only labels the states the policy reaches: DAgger). The rest of the fragment
-// is as without a teacher.
+// With a teacher every step is labelled with the teacher's commands for the state: their latents in teacher_z,
+// clamped to |tanh z| <= kTeacherTanhLimit so that commands on the box's edge (the rule-based controller's cruise
+// speed is the speed bound) keep finite latents. Who drives: the teacher (behaviour cloning, imitation_run.h: its
+// commands are executed and the pipeline propagates them into the action slots; M1/M5 rank by the sampled
+// priority actor as usual; decision_z is then teacher_z and decision_logp 0), or the policy (sampled actions
+// executed and propagated as without a teacher, decision_z and decision_logp as without one; the teacher only
+// labels the states the policy reaches: DAgger, and the config's teacher_guidance, for which the collector labels
+// with its own rule-based controller when collect() is given no teacher). The rest of the fragment is as
+// without a teacher; labelling consumes no random numbers, so a labelled fragment equals the unlabelled one.
 #include <cstdint>
 #include <memory>
 #include <string>

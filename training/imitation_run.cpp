@@ -101,14 +101,15 @@ int runImitation(const TrainConfig& config, const ImitationOptions& options) {
     const BatchStats st = summarise(batch, resolved.scenarios.size());
     const ImitationStats fit = learner.imitationFit(batch);
     for (Fragment& f : batch) {  // only the observations and labels are learned from
-      f.priority_obs = f.priority_z = f.rewards = f.bootstrap_decision_obs = f.bootstrap_priority_obs = {};
+      f.decision_z = f.decision_logp = f.priority_obs = f.priority_z = f.rewards = f.bootstrap_decision_obs =
+          f.bootstrap_priority_obs = {};
       data.push_back(std::move(f));
     }
     const double update_s = learner.imitate(data, options.epochs * per_batch, options.lr, options.stop_weight);
     csv << k << ',' << static_cast<std::int64_t>(k + 1) * resolved.frames_per_iteration << ','
         << (teacher_drives ? "teacher" : "policy") << ',' << st.episodes << ',' << st.mean_reward << ','
         << st.collision_rate << ',' << st.agent_agent << ',' << st.agent_lane << ',' << st.agent_vehicle << ','
-        << st.stop_share << ',' << fit.nll << ',' << fit.speed_error << ',' << fit.stop_speed_error << ',' << fit.steering_error
+        << st.teacher_stop_share << ',' << fit.nll << ',' << fit.speed_error << ',' << fit.stop_speed_error << ',' << fit.steering_error
         << ',' << fit.scale << ',' << rollout_s << ',' << update_s << "\n";
     csv.flush();
     if (!csv) throw Error("cannot write '" + (dir / "imitation.csv").string() + "'");

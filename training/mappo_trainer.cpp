@@ -98,7 +98,18 @@ class IntraOpThreads {
 struct StageData {
   at::Tensor obs, z, logp_old, advantages, value_targets;
   at::Tensor z_rollout, logp_rollout;  // the latents as collected and their log-probs under the rollout's policy
+  at::Tensor teacher_z;                // teacher guidance (decision stage only): the teacher's latents; else undefined
 };
+
+// The mean -log p of a teacher's latents z under dist, each agent-step weighted 1, or stop_weight where the
+// teacher's speed command is a stop (a weighted mean; stop_weight 1: the plain mean).
+at::Tensor teacherNll(const TanhNormal& dist, const at::Tensor& z, double stop_weight) {
+  const at::Tensor logp = dist.logProbOfLatent(z);
+  if (stop_weight == 1.0) return -logp.mean();
+  const at::Tensor weight = at::where(dist.toAction(z).select(-1, 0).lt(kStopSpeed), at::full_like(logp, stop_weight),
+                                      at::ones_like(logp));
+  return -(weight * logp).sum() / weight.sum();
+}
 
 }  // namespace
 
@@ -205,9 +216,10 @@ struct MappoTrainer::Impl {
   }
 
   // first: the update's first minibatch, before any gradient step: measures first_ratio_deviation.
+  // teacher_coef > 0 (with d.teacher_z): the teacher's weighted -log p joins the loss with that weight.
   StageStats step(ActorNet& actor, CentralCritic& critic, PpoOptimizer& opt, const ActionBox& box,
                   const StageData& d, const at::Tensor& idx, const at::Tensor& entropy_noise, bool first,
-                  StageStats& acc) {
+                  double teacher_coef, StageStats& acc) {
     const at::Tensor obs = d.obs.index_select(0, idx);
     const NormalParams p = actor->forward(obs);
     const TanhNormal dist(p.loc, p.scale, box);
@@ -223,7 +235,14 @@ struct MappoTrainer::Impl {
     const at::Tensor values = critic->forward(obs);
     const PpoLossTerms terms = ppoLoss(logp, d.logp_old.index_select(0, idx), d.advantages.index_select(0, idx),
                                        entropy, values, d.value_targets.index_select(0, idx), config.ppo);
-    acc.grad_norm += opt.step(terms.total);
+    if (teacher_coef > 0) {
+      const at::Tensor nll =
+          teacherNll(dist, d.teacher_z.index_select(0, idx), config.teacher_guidance.stop_weight);
+      acc.teacher_nll += nll.item<double>();
+      acc.grad_norm += opt.step(terms.total + teacher_coef * nll);
+    } else {
+      acc.grad_norm += opt.step(terms.total);
+    }
     acc.objective += terms.objective.item<double>();
     acc.critic += terms.critic.item<double>();
     acc.entropy += terms.entropy.item<double>();
@@ -305,6 +324,15 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
                       stack(batch, &Fragment::priority_z, {F, L, n, 1}), stack(batch, &Fragment::priority_logp, {F, L, n}),
                       stack(batch, &Fragment::bootstrap_priority_obs, {boots, n, kPriorityWidth}), false);
       });
+  const double teacher_coef =
+      m.config.teacher_guidance.enabled()
+          ? m.config.teacher_guidance.coefAt(m.decision_opt->iteration(), m.config.ppo.iterations)
+          : 0.0;
+  if (m.config.teacher_guidance.enabled()) {
+    for (const Fragment& f : batch)
+      if (f.teacher_z.empty()) throw Error("training: teacher guidance needs fragments labelled by the teacher");
+    dec.teacher_z = stack(batch, &Fragment::teacher_z, {N, n, 2});
+  }
   if (prio && m.config.reference_shared_advantage) {
     dec.advantages = pri.advantages;
     dec.value_targets = pri.value_targets;
@@ -325,12 +353,12 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
           side_by_side, intra,
           [&] {
             m.step(w.decision, m.decision_critic, *m.decision_opt, w.decision_box, dec, idx, dec_noise, steps == 0,
-                   stats.decision);
+                   teacher_coef, stats.decision);
           },
           [&] {
             if (prio)
               m.step(w.priority, m.priority_critic, *m.priority_opt, w.priority_box, pri, idx, pri_noise, steps == 0,
-                     stats.priority);
+                     0.0, stats.priority);
           });
       ++steps;
     }
@@ -344,7 +372,11 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
     s->critic /= steps;
     s->entropy /= steps;
     s->grad_norm /= steps;
+    s->teacher_nll /= steps;
   }
+  stats.teacher_coef = teacher_coef;
+  if (!(teacher_coef > 0) || steps == 0) stats.decision.teacher_nll = std::nan("");
+  stats.priority.teacher_nll = std::nan("");
   if (!usesPriorityPolicy(m.config.variant())) stats.priority.scale = std::nan("");  // no priority actor
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
@@ -359,7 +391,9 @@ std::pair<at::Tensor, at::Tensor> teacherData(const std::vector<Fragment>& data,
   for (const Fragment& f : data)
     if (f.steps != L || f.agents != n || f.decision_width != W) throw Error("imitation: fragments of different shapes");
   const int64_t N = static_cast<int64_t>(data.size()) * L;
-  return {stack(data, &Fragment::decision_obs, {N, n, W}), stack(data, &Fragment::decision_z, {N, n, 2})};
+  for (const Fragment& f : data)
+    if (f.teacher_z.empty()) throw Error("imitation: a fragment without the teacher's labels");
+  return {stack(data, &Fragment::decision_obs, {N, n, W}), stack(data, &Fragment::teacher_z, {N, n, 2})};
 }
 
 }  // namespace
@@ -372,15 +406,16 @@ ImitationStats MappoTrainer::imitationFit(const std::vector<Fragment>& batch) {
   torch::NoGradGuard no_grad;
   const NormalParams p = w.decision->forward(obs);
   const TanhNormal dist(p.loc, p.scale, w.decision_box);
-  const at::Tensor error = (dist.mode() - dist.toAction(z)).abs().reshape({-1, 2}).mean(0);
+  const at::Tensor mode = dist.mode(), teacher = dist.toAction(z);
+  const at::Tensor error = (mode - teacher).abs().reshape({-1, 2}).mean(0);
   ImitationStats stats;
   stats.nll = -dist.logProbOfLatent(z).mean().item<double>();
   stats.speed_error = error[0].item<double>();
   stats.steering_error = error[1].item<double>();
-  const at::Tensor teacher_speed = dist.toAction(z).select(-1, 0);
+  const at::Tensor teacher_speed = teacher.select(-1, 0);
   const at::Tensor stops = teacher_speed.lt(kStopSpeed);
   stats.stop_speed_error = stops.any().item<bool>()
-                               ? (dist.mode().select(-1, 0) - teacher_speed).abs().masked_select(stops).mean().item<double>()
+                               ? (mode.select(-1, 0) - teacher_speed).abs().masked_select(stops).mean().item<double>()
                                : std::nan("");
   stats.scale = p.scale.mean().item<double>();
   return stats;
@@ -412,15 +447,7 @@ double MappoTrainer::imitate(const std::vector<Fragment>& data, int minibatches,
     next += mb;
     const NormalParams p = w.decision->forward(obs.index_select(0, idx));
     const TanhNormal dist(p.loc, p.scale, w.decision_box);
-    const at::Tensor zi = z.index_select(0, idx);
-    const at::Tensor logp = dist.logProbOfLatent(zi);
-    if (stop_weight == 1.0) {
-      m.imitation_opt->step(-logp.mean());
-    } else {
-      const at::Tensor weight = at::where(dist.toAction(zi).select(-1, 0).lt(kStopSpeed),
-                                          at::full_like(logp, stop_weight), at::ones_like(logp));
-      m.imitation_opt->step(-(weight * logp).sum() / weight.sum());
-    }
+    m.imitation_opt->step(teacherNll(dist, z.index_select(0, idx), stop_weight));
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

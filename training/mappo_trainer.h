@@ -38,6 +38,9 @@ struct StageStats {
   double first_ratio_deviation = 0;
   // The actor's mean pre-tanh standard deviation (TanhNormal scale) over that minibatch: the rollout's policy.
   double scale = 0;
+  // Teacher guidance (train_config.h): the teacher's weighted -log p under the actor, mean over the gradient
+  // steps (before each step). NaN without guidance, and always for the priority stage.
+  double teacher_nll = 0;
 };
 
 // How well the decision actor fits a teacher's commands (imitationFit()).
@@ -52,6 +55,7 @@ struct ImitationStats {
 
 struct UpdateStats {
   StageStats decision, priority;
+  double teacher_coef = 0;  // the teacher guidance weight of this update (0: none)
   double seconds = 0;
 };
 
@@ -62,10 +66,11 @@ class MappoTrainer {
   ~MappoTrainer();
 
   PolicySet& policies();
-  // Fragments of one iteration, all collected with the current weights, in index order.
+  // Fragments of one iteration, all collected with the current weights, in index order. With the config's
+  // teacher_guidance every fragment must carry teacher_z; the decision loss adds the guidance term.
   UpdateStats update(const std::vector<Fragment>& batch);
-  // Behaviour cloning (imitation_run.h) on fragments whose decision latents are a teacher's commands
-  // (fragment_collector.h): `minibatches` Adam steps at the constant rate lr on the decision actor alone, each
+  // Behaviour cloning (imitation_run.h) on fragments labelled with a teacher's commands (teacher_z,
+  // fragment_collector.h): `minibatches` Adam steps at the constant rate lr on the decision actor alone, each
   // on ppo.minibatch steps (all agents of a step) drawn without replacement from all of `data`, minimising
   // -log p of the teacher's latents (gradient clipped to ppo.max_grad_norm), each agent-step weighted 1, or
   // stop_weight where the teacher stops (a weighted mean; stop_weight 1: the plain likelihood). The critics, the

@@ -158,6 +158,7 @@ std::string encodeFragment(const Fragment& f) {
   w.array(f.priority_z);
   w.array(f.decision_logp);
   w.array(f.priority_logp);
+  w.array(f.teacher_z);
   w.array(f.rewards);
   w.array(f.terminated);
   w.array(f.truncated);
@@ -196,6 +197,7 @@ Fragment decodeFragment(const std::string& p) {
   f.priority_z = r.array<float>("priority_z");
   f.decision_logp = r.array<float>("decision_logp");
   f.priority_logp = r.array<float>("priority_logp");
+  f.teacher_z = r.array<float>("teacher_z");
   f.rewards = r.array<float>("rewards");
   f.terminated = r.array<std::uint8_t>("terminated");
   f.truncated = r.array<std::uint8_t>("truncated");
@@ -229,6 +231,7 @@ Fragment decodeFragment(const std::string& p) {
   expectSize("priority_z", f.priority_z.size(), f.has_priority ? L * n : 0);
   expectSize("decision_logp", f.decision_logp.size(), L * n);
   expectSize("priority_logp", f.priority_logp.size(), f.has_priority ? L * n : 0);
+  if (!f.teacher_z.empty()) expectSize("teacher_z", f.teacher_z.size(), L * n * 2);  // empty: no teacher
   expectSize("rewards", f.rewards.size(), L * n);
   expectSize("terminated", f.terminated.size(), L);
   expectSize("truncated", f.truncated.size(), L);
@@ -251,6 +254,7 @@ Fragment decodeFragment(const std::string& p) {
   expectFinite("priority_z", f.priority_z);
   expectFinite("decision_logp", f.decision_logp);
   expectFinite("priority_logp", f.priority_logp);
+  expectFinite("teacher_z", f.teacher_z);
   expectFinite("rewards", f.rewards);
   expectFinite("bootstrap_decision_obs", f.bootstrap_decision_obs);
   expectFinite("bootstrap_priority_obs", f.bootstrap_priority_obs);

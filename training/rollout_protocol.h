@@ -25,7 +25,7 @@ struct ProtocolError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::uint32_t kProtocolVersion = 4;
+inline constexpr std::uint32_t kProtocolVersion = 5;  // 5: fragments carry teacher_z
 inline constexpr std::uint32_t kMaxPayload = 16u << 20;  // 16 MiB: a 128-step fragment is ~100 kB, weights ~0.3 MB
 inline constexpr std::size_t kFrameHeader = 9;
 

@@ -1,5 +1,6 @@
 #include "train_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -31,6 +32,7 @@ const std::set<std::string> kKeys = {"model",
                                      "torch_threads",
                                      "noise_reference_layout",
                                      "collision_penalty",
+                                     "teacher_guidance",
                                      "ppo",
                                      "network",
                                      "comment"};
@@ -225,6 +227,26 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
     else
       c.initial_policy = j.at("initial_policy").get<std::string>();
   }
+  if (j.contains("teacher_guidance")) {
+    const auto& g = j.at("teacher_guidance");
+    const std::string at = where + ": 'teacher_guidance'";
+    if (!g.is_object()) {
+      bad.push_back(at + " must be an object {\"coef_start\", \"coef_end\", \"stop_weight\"}");
+    } else {
+      checkKeys(g, at, {"coef_start", "coef_end", "stop_weight"}, bad);
+      for (const auto& [name, out] : {std::pair<const char*, double*>{"coef_start", &c.teacher_guidance.coef_start},
+                                      {"coef_end", &c.teacher_guidance.coef_end}}) {
+        if (!g.contains(name)) continue;
+        const auto& v = g.at(name);
+        if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0 || v.get<double>() > 1000)
+          bad.push_back(key(at, name) + " must be a number in [0, 1000]");
+        else
+          *out = v.get<double>();
+      }
+      readDouble(g, at, "stop_weight", c.teacher_guidance.stop_weight, 0.0, bad);
+      if (!c.teacher_guidance.enabled()) bad.push_back(at + " needs 'coef_start' or 'coef_end' above 0 (or leave it out)");
+    }
+  }
   for (const char* section : {"ppo", "network"}) {
     if (!j.contains(section)) continue;
     try {
@@ -244,6 +266,12 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
                   ") must divide 'frames_per_iteration' (" + std::to_string(c.frames_per_iteration) + ")");
   if (!bad.empty()) throw ConfigError(bad);  // one line each
   return c;
+}
+
+double TeacherGuidance::coefAt(std::int64_t iteration, int iterations) const {
+  if (iterations <= 1) return coef_start;
+  const double t = std::clamp(static_cast<double>(iteration) / (iterations - 1), 0.0, 1.0);
+  return coef_start + (coef_end - coef_start) * t;
 }
 
 TrainConfig loadTrainConfig(const std::string& path) {
@@ -306,6 +334,10 @@ nlohmann::json toJson(const TrainConfig& c) {
   else
     j["scenarios"] = scenarios;
   if (!c.pools.empty()) j["pools"] = pools;
+  if (c.teacher_guidance.enabled())
+    j["teacher_guidance"] = {{"coef_start", c.teacher_guidance.coef_start},
+                             {"coef_end", c.teacher_guidance.coef_end},
+                             {"stop_weight", c.teacher_guidance.stop_weight}};
   return j;
 }
 

@@ -47,6 +47,18 @@ struct ScenarioPool {
   int background_warmup = 0;  // as TrainScenario's
 };
 
+// Teacher guidance (issue 16): the rule-based controller (controllers/rule_based_controller.h) labels every
+// state the policy visits in training with its own commands (the policy still drives; fragment.h teacher_z),
+// and the decision actor's loss adds coef * the teacher's weighted -log p (each agent-step weighted 1, or
+// stop_weight where the teacher stops; MappoTrainer::imitate's weighting). coef goes linearly from coef_start at
+// iteration 0 to coef_end at the last of ppo.iterations. Off (no labels, no term) while both are 0.
+struct TeacherGuidance {
+  double coef_start = 0, coef_end = 0;
+  double stop_weight = 1;
+  bool enabled() const { return coef_start > 0 || coef_end > 0; }
+  double coefAt(std::int64_t iteration, int iterations) const;
+};
+
 struct TrainConfig {
   std::string model = "m1";                    // m1..m5 (SPEC §7.5)
   // The mixture fragments draw their scenario from (scenario_mixture.h); a config's single "scenario" key is a
@@ -85,6 +97,7 @@ struct TrainConfig {
   std::string initial_policy;                  // a policy file the actors start from (e.g. an imported SigmaRL
                                                // policy); empty: fresh networks from the seed. With
                                                // ppo.epochs 0 a run only measures the policy's episodes.
+  TeacherGuidance teacher_guidance;            // "teacher_guidance": {"coef_start", "coef_end", "stop_weight"}
   PpoConfig ppo;
   NetworkConfig network;
 

@@ -40,7 +40,7 @@ const char* kCsvHeader =
     "decision_objective,decision_critic,decision_entropy,decision_grad_norm,"
     "priority_objective,priority_critic,priority_entropy,priority_grad_norm,"
     "decision_lr,priority_lr,decision_first_ratio_deviation,priority_first_ratio_deviation,rollout_seconds,update_seconds,seconds,frames_per_second,"
-    "decision_scale,priority_scale,priority_score_spread,rank_changes,stop_share";
+    "decision_scale,priority_scale,priority_score_spread,rank_changes,stop_share,teacher_coef,teacher_nll,teacher_stop_share";
 
 struct Best {
   double reward = -std::numeric_limits<double>::infinity();
@@ -235,7 +235,8 @@ class Run {
           << u.priority.grad_norm << "," << lr_d << "," << lr_p << ","
           << u.decision.first_ratio_deviation << "," << u.priority.first_ratio_deviation << "," << rollout_s << "," << u.seconds << ","
           << iter_s << "," << fps << "," << u.decision.scale << "," << u.priority.scale << "," << st.score_spread
-          << "," << st.rank_changes << "," << st.stop_share << "\n";
+          << "," << st.rank_changes << "," << st.stop_share << "," << u.teacher_coef << "," << u.decision.teacher_nll
+          << "," << st.teacher_stop_share << "\n";
       csv.flush();
       if (!csv) throw Error("cannot write '" + path("train.csv") + "'");
       std::ostringstream detail;

@@ -56,6 +56,7 @@ TEST(Imitation, TeacherFragmentsExecuteTheTeachersCommandsAndStoreTheirLatents) 
   const at::Tensor z = at::from_blob(const_cast<float*>(f.decision_z.data()), {f.steps * f.agents, 2}, at::kFloat);
   const at::Tensor a = unit.toAction(z);
   ASSERT_LE(z.abs().max().item<double>(), std::atanh(kTeacherTanhLimit) + 1e-4);
+  EXPECT_EQ(f.teacher_z, f.decision_z) << "what the teacher drove is what it labels";
   std::uint64_t episode = 0;
   int stops = 0;
   for (int t = 0; t < f.steps; ++t) {
@@ -76,20 +77,30 @@ TEST(Imitation, TeacherFragmentsExecuteTheTeachersCommandsAndStoreTheirLatents) 
   EXPECT_GT(stops, 0) << "the teacher never stopped in the fragment: the test would not see the clamp side of speed";
 }
 
-// DAgger: with the policy driving, the fragment is the one collected without a teacher (the same observations,
-// rewards and ends), and its labels are the teacher's commands in the states the policy reached.
+// DAgger and teacher guidance: with the policy driving, the fragment is the one collected without a teacher
+// (the same observations, latents, log-probabilities, rewards and ends), and its labels are the teacher's
+// commands in the states the policy reached. A config with teacher_guidance labels so without being given one.
 TEST(Imitation, WhenThePolicyDrivesTheTeacherOnlyLabelsItsStates) {
   const TrainConfig cfg = smallConfig("m1");
   MappoTrainer trainer(cfg, 4, 1);
   RuleBasedController teacher;
   const Fragment plain = FragmentCollector(cfg).collect(trainer.policies(), 0, 0, 0);
   const Fragment labelled = FragmentCollector(cfg).collect(trainer.policies(), 0, 0, 0, &teacher, false);
-  EXPECT_EQ(plain.decision_obs, labelled.decision_obs);
-  EXPECT_EQ(plain.priority_z, labelled.priority_z);
-  EXPECT_EQ(plain.rewards, labelled.rewards);
-  EXPECT_EQ(plain.terminated, labelled.terminated);
-  ASSERT_EQ(plain.decision_z.size(), labelled.decision_z.size());
-  EXPECT_NE(plain.decision_z, labelled.decision_z);
+  TrainConfig guided_cfg = cfg;
+  guided_cfg.teacher_guidance.coef_start = 0.5;
+  const Fragment guided = FragmentCollector(guided_cfg).collect(trainer.policies(), 0, 0, 0);
+  for (const Fragment* f : {&labelled, &guided}) {
+    EXPECT_EQ(plain.decision_obs, f->decision_obs);
+    EXPECT_EQ(plain.decision_z, f->decision_z);
+    EXPECT_EQ(plain.decision_logp, f->decision_logp);
+    EXPECT_EQ(plain.priority_z, f->priority_z);
+    EXPECT_EQ(plain.rewards, f->rewards);
+    EXPECT_EQ(plain.terminated, f->terminated);
+  }
+  EXPECT_TRUE(plain.teacher_z.empty());
+  ASSERT_EQ(labelled.teacher_z.size(), plain.decision_z.size());
+  EXPECT_EQ(labelled.teacher_z, guided.teacher_z);
+  EXPECT_NE(plain.decision_z, labelled.teacher_z);
 
   // Replay the policy's actions and ask the teacher in every state.
   EnvDef def = trainingEnvDefs(cfg).front();
@@ -102,7 +113,7 @@ TEST(Imitation, WhenThePolicyDrivesTheTeacherOnlyLabelsItsStates) {
   const at::Tensor executed =
       unit.toAction(at::from_blob(const_cast<float*>(plain.decision_z.data()), {rows, 2}, at::kFloat));
   const at::Tensor labels =
-      unit.toAction(at::from_blob(const_cast<float*>(labelled.decision_z.data()), {rows, 2}, at::kFloat));
+      unit.toAction(at::from_blob(const_cast<float*>(labelled.teacher_z.data()), {rows, 2}, at::kFloat));
   std::uint64_t episode = 0;
   for (int t = 0; t < plain.steps; ++t) {
     const std::vector<CavCommand> want = teacher.act(env);

@@ -29,6 +29,7 @@ Fragment sample() {
   for (int i = 0; i < 3 * 2; ++i) f.decision_logp.push_back(-1.0f - 0.1f * i);
   for (int i = 0; i < 3 * 2; ++i) f.priority_logp.push_back(-0.7f + 0.2f * i);
   for (int i = 0; i < 3 * 2; ++i) f.rewards.push_back(0.05f * i);
+  for (int i = 0; i < 3 * 2 * 2; ++i) f.teacher_z.push_back(0.4f - 0.05f * i);
   f.terminated = {0, 1, 0};
   f.truncated = {0, 0, 1};
   f.bootstrap_steps = {2};
@@ -62,6 +63,10 @@ TEST(RolloutProtocol, FragmentRoundTripsExactly) {
   EXPECT_EQ(g.decision_logp, f.decision_logp);
   EXPECT_EQ(g.priority_logp, f.priority_logp);
   EXPECT_EQ(g.rewards, f.rewards);
+  EXPECT_EQ(g.teacher_z, f.teacher_z);
+  Fragment unlabelled = f;
+  unlabelled.teacher_z.clear();
+  EXPECT_TRUE(decodeFragment(encodeFragment(unlabelled)).teacher_z.empty());
   EXPECT_EQ(g.terminated, f.terminated);
   EXPECT_EQ(g.truncated, f.truncated);
   EXPECT_EQ(g.bootstrap_steps, f.bootstrap_steps);
@@ -120,6 +125,12 @@ TEST(RolloutProtocol, InconsistentFragmentsAreRefusedWithTheReason) {
   EXPECT_NE(whyRefused(encodeFragment(f)).find("'rewards' has 5 values"), std::string::npos);
   f = sample();
   f.decision_z[3] = std::nanf("");
+  EXPECT_NE(whyRefused(encodeFragment(f)).find("NaN or Inf"), std::string::npos);
+  f = sample();
+  f.teacher_z.pop_back();
+  EXPECT_NE(whyRefused(encodeFragment(f)).find("'teacher_z' has 11 values"), std::string::npos);
+  f = sample();
+  f.teacher_z[0] = std::nanf("");
   EXPECT_NE(whyRefused(encodeFragment(f)).find("NaN or Inf"), std::string::npos);
   f = sample();
   f.truncated = {0, 0, 0};

@@ -92,6 +92,34 @@ TEST(TrainConfig, ACollisionPenaltyBelowTheSpecsOrNotANumberIsRefused) {
   EXPECT_EQ(parse(R"({"collision_penalty": 2.5})").collision_penalty, 2.5);
 }
 
+TEST(TrainConfig, TeacherGuidanceIsOffByDefaultRoundTripsAndItsBadValuesAreNamed) {
+  EXPECT_FALSE(parse("{}").teacher_guidance.enabled());
+  EXPECT_FALSE(toJson(parse("{}")).contains("teacher_guidance"));
+  const TrainConfig c = parse(R"({"teacher_guidance": {"coef_start": 2, "coef_end": 0.5, "stop_weight": 20},
+                                  "ppo": {"iterations": 5}})");
+  ASSERT_TRUE(c.teacher_guidance.enabled());
+  EXPECT_EQ(c.teacher_guidance.stop_weight, 20.0);
+  EXPECT_EQ(c.teacher_guidance.coefAt(0, 5), 2.0);
+  EXPECT_EQ(c.teacher_guidance.coefAt(2, 5), 1.25);
+  EXPECT_EQ(c.teacher_guidance.coefAt(4, 5), 0.5);
+  EXPECT_EQ(c.teacher_guidance.coefAt(9, 5), 0.5) << "past the horizon it stays at the end value";
+  const TrainConfig back = trainConfigFromJson(toJson(c), "again");
+  EXPECT_EQ(back.teacher_guidance.coef_start, 2.0);
+  EXPECT_EQ(back.teacher_guidance.coef_end, 0.5);
+  EXPECT_EQ(back.teacher_guidance.stop_weight, 20.0);
+  EXPECT_EQ(parse(R"({"teacher_guidance": {"coef_start": 1}})").teacher_guidance.stop_weight, 1.0);
+
+  const std::string p = problems(R"({"teacher_guidance": {"coef_start": -1, "coef_end": "x", "stop_weight": 0,
+                                                          "teacher": "rule"}})");
+  EXPECT_NE(p.find("'teacher_guidance': 'coef_start' must be a number in [0, 1000]"), std::string::npos) << p;
+  EXPECT_NE(p.find("'teacher_guidance': 'coef_end' must be a number in [0, 1000]"), std::string::npos) << p;
+  EXPECT_NE(p.find("'teacher_guidance': 'stop_weight' must be a number > 0"), std::string::npos) << p;
+  EXPECT_NE(p.find("'teacher_guidance': 'teacher' is not a known key"), std::string::npos) << p;
+  EXPECT_NE(problems(R"({"teacher_guidance": {"coef_start": 0}})").find("needs 'coef_start' or 'coef_end' above 0"),
+            std::string::npos);
+  EXPECT_NE(problems(R"({"teacher_guidance": 1})").find("'teacher_guidance' must be an object"), std::string::npos);
+}
+
 TEST(TrainConfig, EveryProblemIsReportedAtOnceNamingTheKey) {
   const std::string p = problems(R"({"model": "m9", "seeds": 3, "training_mode": "fast", "fragment_steps": 100,
                                      "bootstrap_time_limit": "yes"})");
