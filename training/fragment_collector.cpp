@@ -112,12 +112,13 @@ Fragment FragmentCollector::collect(PolicySet& policies, std::uint64_t policy_ve
   const bool prio = usesPriorityPolicy(def.variant);
   TeacherDecisionPolicy teacher_policy(decisionObservationSize(def.variant));
   std::unique_ptr<DecisionPipeline> teaching =
-      teacher ? std::make_unique<DecisionPipeline>(def, teacher_policy, act.priority.get(), seed) : nullptr;
+      teacher_drives ? std::make_unique<DecisionPipeline>(def, teacher_policy, act.priority.get(), seed) : nullptr;
   std::vector<double> teacher_commands;  // the labels, [steps, agents, 2]
   // The executed decision; with a teacher, its commands for this state are appended to teacher_commands when
-  // `label` (the played-on steps after the fragment are not labelled).
+  // `label` (the played-on steps after the fragment are not labelled, so a teacher that does not drive is not
+  // asked there).
   auto decide = [&](const EnvStep& before, bool label) {
-    if (!teacher) return act.pipeline.decide(before.observations, before.neighbours);
+    if (!teacher || (!label && !teacher_drives)) return act.pipeline.decide(before.observations, before.neighbours);
     const std::vector<CavCommand> commands = teacher->act(env);
     if (label)
       for (const CavCommand& c : commands) teacher_commands.insert(teacher_commands.end(), {c.speed, c.steering});

@@ -388,11 +388,11 @@ namespace {
 std::pair<at::Tensor, at::Tensor> teacherData(const std::vector<Fragment>& data, int64_t n) {
   if (data.empty()) throw Error("imitation: no fragments");
   const int64_t L = data.front().steps, W = data.front().decision_width;
-  for (const Fragment& f : data)
+  for (const Fragment& f : data) {
     if (f.steps != L || f.agents != n || f.decision_width != W) throw Error("imitation: fragments of different shapes");
-  const int64_t N = static_cast<int64_t>(data.size()) * L;
-  for (const Fragment& f : data)
     if (f.teacher_z.empty()) throw Error("imitation: a fragment without the teacher's labels");
+  }
+  const int64_t N = static_cast<int64_t>(data.size()) * L;
   return {stack(data, &Fragment::decision_obs, {N, n, W}), stack(data, &Fragment::teacher_z, {N, n, 2})};
 }
 
