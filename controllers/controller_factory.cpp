@@ -26,7 +26,11 @@ bool controllerHasActionSlots(const std::string& name) {
 
 std::unique_ptr<Controller> makeController(const ControllerSpec& spec, std::shared_ptr<PolicySet> weights) {
   if (const std::string problem = controllerNameProblem(spec.name); !problem.empty()) throw Error(problem);
-  if (spec.name == "rule") return std::make_unique<RuleBasedController>();
+  if (spec.name == "rule") {
+    RuleBasedControllerDef rule;
+    if (spec.rule_lookahead > 0) rule.lookahead = spec.rule_lookahead;
+    return std::make_unique<RuleBasedController>(rule);
+  }
   LearnedControllerDef def;
   def.variant = parseModelVariant(spec.name);
   def.policy = spec.policy;

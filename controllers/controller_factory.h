@@ -28,6 +28,7 @@ struct ControllerSpec {
   bool sample_actions = false;     // draw actions and scores (seeded) instead of the mode
   bool noise_reference_layout = false;  // M5: the reference code's noise layout
   bool zero_slots = false;         // an ablation for the models with action slots
+  double rule_lookahead = 0;       // rule: its pure-pursuit look-ahead in m; 0: the baseline's (rule_based_controller.h)
 };
 
 // Throws Error for an unknown name or a policy file that does not fit the model. `weights`: already loaded

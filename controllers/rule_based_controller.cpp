@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "core/error.h"
 
 namespace xpmarl {
 namespace {
@@ -12,6 +16,31 @@ struct Obstacle {
 };
 
 }  // namespace
+
+std::string ruleDefProblem(const RuleBasedControllerDef& def) {
+  for (const auto& [name, value] : {std::pair<const char*, double>{"lookahead", def.lookahead},
+                                    {"cruise_speed", def.cruise_speed},
+                                    {"watch_length", def.watch_length},
+                                    {"watch_half_width", def.watch_half_width},
+                                    {"gap_gain", def.gap_gain}})
+    if (!(value > 0) || !std::isfinite(value)) return std::string(name) + " must be a number > 0";
+  if (!(def.standstill_gap >= 0) || !std::isfinite(def.standstill_gap)) return "standstill_gap must be a number >= 0";
+  return "";
+}
+
+RuleBasedController::RuleBasedController(RuleBasedControllerDef def) : def_(def) {
+  if (const std::string problem = ruleDefProblem(def_); !problem.empty()) throw Error("rule-based controller: " + problem);
+}
+
+std::string RuleBasedController::name() const {
+  std::string lookahead;
+  if (def_.lookahead != RuleBasedControllerDef{}.lookahead) {
+    std::ostringstream os;
+    os << "; look-ahead " << def_.lookahead << " m";
+    lookahead = os.str();
+  }
+  return "rule-based (path following + gap keeping" + lookahead + "; not a learned policy)";
+}
 
 std::vector<CavCommand> RuleBasedController::act(const XpEnv& env) {
   last_observations_ = env.last().observations;  // not used by the rules; logged for --obs-output

@@ -2,6 +2,8 @@
 // The rule-based baseline (not a learned policy): pure-pursuit path following on each agent's reference
 // path plus gap keeping to whatever is in a box ahead of it (agents and SUMO-driven vehicles alike).
 // When two agents block each other, the lower agent index goes first, so the rules cannot deadlock a pair.
+#include <string>
+
 #include "controller.h"
 
 namespace xpmarl {
@@ -15,10 +17,16 @@ struct RuleBasedControllerDef {
   double gap_gain = 2.0;           // 1/s: commanded speed per metre of free gap
 };
 
+// "" if every field is finite and in range (lookahead, cruise_speed, watch_length, watch_half_width and gap_gain
+// > 0, standstill_gap >= 0), else the first problem as "lookahead must be a number > 0".
+std::string ruleDefProblem(const RuleBasedControllerDef& def);
+
 class RuleBasedController final : public Controller {
  public:
-  explicit RuleBasedController(RuleBasedControllerDef def = {}) : def_(def) {}
-  std::string name() const override { return "rule-based (path following + gap keeping; not a learned policy)"; }
+  // Throws Error (ruleDefProblem) for a definition out of range.
+  explicit RuleBasedController(RuleBasedControllerDef def = {});
+  // Names a look-ahead other than the default, so that reports say which rule drove.
+  std::string name() const override;
   bool isLearned() const override { return false; }
   std::vector<CavCommand> act(const XpEnv& env) override;
   std::vector<CavCommand> act(const CoSimulation& world);

@@ -107,6 +107,10 @@ RunCommandLine parseRunCommandLine(const std::vector<std::string>& args) {
   app.add_flag("--zero-slots", c.zero_slots,
                "m1, m3..m5 (an ablation): the decision actor's 4 action slots held at zero, so it cannot see "
                "propagated actions; priorities and rank are still computed");
+  app.add_option("--rule-lookahead", c.rule_lookahead,
+                 "rule: the pure-pursuit look-ahead along the path, in m (default: the baseline's 0.25)")
+      ->type_name("M")
+      ->check(numberAbove(0));
   app.add_option("--obs-output", c.obs_output, "per-step observations of every agent as JSON lines")
       ->type_name("FILE");
   app.add_option("--events-output", c.events_output,

@@ -24,6 +24,7 @@ ControllerSpec controllerSpec(const RunConfig& c) {
   spec.sample_actions = c.sample_actions;
   spec.noise_reference_layout = c.noise_reference_layout;
   spec.zero_slots = c.zero_slots;
+  spec.rule_lookahead = c.rule_lookahead;
   return spec;
 }
 
@@ -36,6 +37,8 @@ void validateRunConfig(RunConfig& c) {
     problems.push_back("--sample-actions: the rule-based controller has no action distribution");
   if (c.zero_slots && (c.controller == "rule" || c.controller == "m2"))
     problems.push_back("--zero-slots: " + c.controller + " has no action slots (m1, m3, m4, m5 have)");
+  if (c.rule_lookahead != 0 && c.controller != "rule")
+    problems.push_back("--rule-lookahead: only the rule-based controller has a look-ahead (--controller rule)");
   if (c.controller != "rule" && c.policy.empty()) {
     const std::string shipped = shippedPolicy(c.models_dir, c.controller);
     if (isRegularFile(shipped))
@@ -101,6 +104,7 @@ nlohmann::json toJson(const RunConfig& c) {
                         {"stale_respawn_observation", c.stale_respawn_observation},
                         {"noise_reference_layout", c.noise_reference_layout},
                         {"zero_slots", c.zero_slots},
+                        {"rule_lookahead", c.rule_lookahead},
                         {"background", c.background},
                         {"background_warmup", c.background_warmup},
                         {"fcd_output", c.fcd_output},

@@ -39,6 +39,7 @@ struct RunConfig {
   bool stale_respawn_observation = false; // the reference's order: observe before re-spawns (SPEC §9.2)
   bool noise_reference_layout = false;   // M5: the reference code's noise layout and placeholder noise
   bool zero_slots = false;               // m1, m3..m5 (an ablation): the decision actor's action slots held at 0
+  double rule_lookahead = 0;             // rule: its pure-pursuit look-ahead in m; 0: the baseline's
   int background = 0;
   int background_warmup = 0;             // SUMO steps of the traffic alone before the CAVs spawn (co_simulation.h)
   std::string fcd_output;

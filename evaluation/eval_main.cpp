@@ -120,6 +120,10 @@ int evaluate(int argc, char** argv) {
   app.add_flag("--zero-slots", protocol.zero_slots,
                "an ablation: the decision actor of every model with action slots (m1, m3..m5) sees them held at "
                "zero, so it cannot use propagated actions (rule and m2 run as usual; the table marks the ablated)");
+  app.add_option("--rule-lookahead", protocol.rule_lookahead,
+                 "the rule-based models' pure-pursuit look-ahead along the path, in m (default: the baseline's 0.25)")
+      ->type_name("M")
+      ->check(xpmarl::numberAbove(0));
   app.add_option("--models-dir", models_dir, "where NAME.pt is looked up for a model without POLICY")
       ->type_name("DIR");
   app.add_option("--jobs", jobs, "runs in parallel, each worker a process with its own SUMO (default: the cores)")
@@ -153,6 +157,9 @@ int evaluate(int argc, char** argv) {
   std::vector<std::string> problems;
   if (controllers.empty()) throw xpmarl::ConfigError({"give at least one --controller (rule, or m1..m5[:POLICY])"});
   for (const std::string& spec : controllers) protocol.models.push_back(modelOf(spec, models_dir, problems));
+  if (protocol.rule_lookahead > 0 &&
+      std::none_of(protocol.models.begin(), protocol.models.end(), [](const auto& m) { return m.controller == "rule"; }))
+    problems.push_back("--rule-lookahead: no rule-based model to apply it to (--controller rule)");
   appendProblems(
       [&] {
         xpmarl::RunConfig c = xpmarl::runConfigFor(protocol, protocol.models.front(), 0);

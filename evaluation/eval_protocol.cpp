@@ -51,6 +51,7 @@ nlohmann::json toJson(const EvalProtocol& p) {
           {"sample_actions", p.sample_actions},
           {"stale_respawn_observation", p.stale_respawn_observation},
           {"zero_slots", p.zero_slots},
+          {"rule_lookahead", p.rule_lookahead},
           {"models", models}};
 }
 
@@ -64,6 +65,7 @@ EvalProtocol evalProtocolFromJson(const nlohmann::json& j) {
     p.sample_actions = j.at("sample_actions").get<bool>();
     p.stale_respawn_observation = j.at("stale_respawn_observation").get<bool>();
     p.zero_slots = j.at("zero_slots").get<bool>();
+    p.rule_lookahead = j.at("rule_lookahead").get<double>();
     for (const auto& m : j.at("models"))
       p.models.push_back({m.at("label").get<std::string>(), m.at("controller").get<std::string>(),
                           m.at("policy").get<std::string>()});
@@ -112,6 +114,7 @@ RunConfig runConfigFor(const EvalProtocol& p, const EvalModel& m, std::uint64_t 
   c.sample_actions = p.sample_actions && m.controller != "rule";
   c.stale_respawn_observation = p.stale_respawn_observation;
   c.zero_slots = p.zero_slots && controllerHasActionSlots(m.controller);
+  c.rule_lookahead = m.controller == "rule" ? p.rule_lookahead : 0;
   c.progress = false;
   return c;
 }
@@ -164,6 +167,7 @@ nlohmann::json evalReport(const EvalProtocol& p, const std::vector<std::vector<E
                         {"protocol", "seeds 0..runs-1; per metric drop the max and min run, median of the rest"},
                         {"metrics", runValueDefsJson()},
                         {"models", nlohmann::json::array()}};
+  if (p.rule_lookahead > 0) report["rule_lookahead"] = p.rule_lookahead;
   std::size_t failed_total = 0;
   for (std::size_t mi = 0; mi < p.models.size(); ++mi) {
     const std::vector<EvalRun>& runs = results.at(mi);

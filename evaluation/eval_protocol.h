@@ -34,6 +34,7 @@ struct EvalProtocol {
   bool sample_actions = false;             // learned models: sampled actions, seeded per run
   bool stale_respawn_observation = false;  // the reference's step order (SPEC §9.2), for every model
   bool zero_slots = false;  // an ablation for the models with action slots (m1, m3..m5): slots held at zero
+  double rule_lookahead = 0;  // the rule-based models' pure-pursuit look-ahead in m; 0: the baseline's
   std::vector<EvalModel> models;
 };
 nlohmann::json toJson(const EvalProtocol& protocol);
@@ -72,7 +73,8 @@ class EvalRunner {
 };
 
 // The report of a finished evaluation. results[m][seed]: model m's run `seed`.
-// {"scenario", "runs", "agents", "background", "sample_actions", "stale_respawn_observation", "zero_slots", "protocol",
+// {"scenario", "runs", "agents", "background", "sample_actions", "stale_respawn_observation", "zero_slots",
+//  "rule_lookahead" (only where set), "protocol",
 //  "failed_runs" (how many in all), "metrics": [{"key", "title", "statistic", "plotted"}] (runValueDefs()),
 //  "models": [{"model", "controller", "learned_policy", "runs": [{"seed", <every run value>}] (the complete runs),
 //              "failed_runs": [{"seed", "step", "message"}], <statistic>: {"median", "mean"} (trimmedMedian and

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "core/error.h"
 #include "geometry/intersection.h"
 #include "rule_based_controller.h"
 #include "sim/co_simulation.h"
@@ -180,6 +181,56 @@ TEST(CoSimulation, SumoDrivenVehicleBrakesBehindABrakingCav) {
   EXPECT_NEAR(follower_speed_before, 0.4, 0.05);
   EXPECT_LT(follower_speed_after, 0.01);
   EXPECT_GT(min_gap, 0.0);
+}
+
+// The largest distance of the CG from path_1's centre line over 300 steps of the rule-based controller alone on
+// the outer ring (its curves and its corner at the intersection).
+double largestDeviation(const RuleBasedControllerDef& def) {
+  CoSimulation sim(cpmDef({"cpm_loops.rou.xml"}));
+  const int path = sim.pathIndex("path_1");
+  const Polyline& line = sim.paths()[path].center_world;
+  sim.spawnAgent(0, path, spawnState(line.pointAt(0.5), line.headingAt(0.5), 0.5));
+  RuleBasedController controller(def);
+  double largest = 0;
+  for (int t = 0; t < 300; ++t) {
+    sim.step(controller.act(sim));
+    const Vec2 p = sim.agentState(0).pose.position_world;
+    largest = std::max(largest, (line.pointAt(line.arcLength(line.closest(p))) - p).norm());
+  }
+  return largest;
+}
+
+TEST(RuleBasedController, AShorterLookAheadCutsTheCurvesLess) {
+  RuleBasedControllerDef shorter;
+  shorter.lookahead = 0.12;
+  const double baseline = largestDeviation({}), tighter = largestDeviation(shorter);
+  EXPECT_LT(tighter, 0.8 * baseline) << "look-ahead 0.25: " << baseline << " m, 0.12: " << tighter << " m";
+  EXPECT_LT(baseline, 0.035) << "either keeps the CG within (lane width - vehicle width) / 2 of the centre line";
+}
+
+TEST(RuleBasedController, NamesALookAheadOtherThanTheBaselinesAndRefusesOneOutOfRange) {
+  EXPECT_EQ(RuleBasedController().name(), "rule-based (path following + gap keeping; not a learned policy)");
+  RuleBasedControllerDef def;
+  def.lookahead = 0.18;
+  EXPECT_EQ(RuleBasedController(def).name(),
+            "rule-based (path following + gap keeping; look-ahead 0.18 m; not a learned policy)");
+  for (double bad : {0.0, -0.1, std::nan("")}) {
+    def.lookahead = bad;
+    EXPECT_THROW(
+        {
+          try {
+            RuleBasedController{def};
+          } catch (const Error& e) {
+            EXPECT_STREQ(e.what(), "rule-based controller: lookahead must be a number > 0");
+            throw;
+          }
+        },
+        Error);
+  }
+  def = {};
+  def.standstill_gap = -1;
+  EXPECT_EQ(ruleDefProblem(def), "standstill_gap must be a number >= 0");
+  EXPECT_EQ(ruleDefProblem({}), "");
 }
 
 TEST(CoSimulation, DetectsAgentAgentOverlapThatIsSideways) {

@@ -155,6 +155,21 @@ TEST(XpmarlEval, ZeroSlotsAblatesTheModelsWithSlotsAndMarksThem) {
   EXPECT_NE(slurp(md).find("| m1 (action slots held at 0) |"), std::string::npos) << slurp(md);
 }
 
+// --rule-lookahead changes the rule-based models only, and the report says which rule drove.
+TEST(XpmarlEval, RuleLookAheadDrivesTheRuleBasedModelsAndIsReported) {
+  const fs::path base = scratch("rule_base.json"), shorter = scratch("rule_short.json");
+  const std::string common = " --runs 3 --scenario cpm_intersection --jobs 1 --metrics-output ";
+  ASSERT_EQ(run("--controller rule" + common + base.string()), 0);
+  ASSERT_EQ(run("--controller rule --rule-lookahead 0.12" + common + shorter.string()), 0);
+  const nlohmann::json b = nlohmann::json::parse(slurp(base)), s = nlohmann::json::parse(slurp(shorter));
+  EXPECT_FALSE(b.contains("rule_lookahead"));
+  EXPECT_EQ(s["rule_lookahead"], 0.12);
+  EXPECT_NE(s["models"][0]["controller"].get<std::string>().find("look-ahead 0.12 m"), std::string::npos)
+      << s["models"][0]["controller"];
+  EXPECT_NE(s["models"][0]["runs"], b["models"][0]["runs"]) << "another look-ahead drives another way";
+  EXPECT_EQ(run("--controller m2 --rule-lookahead 0.12 --runs 3"), 2);  // no rule-based model to apply it to
+}
+
 TEST(XpmarlEval, BadArgumentsExitWithTwo) {
   EXPECT_EQ(run("--runs 3"), 2);                        // no model
   EXPECT_EQ(run("--controller m4 --runs 3"), 2);        // no shipped policy for M4 yet

@@ -121,6 +121,18 @@ TEST(XpmarlSumoCliTest, ZeroSlotsNeedsAModelWithSlots) {
   }
 }
 
+TEST(XpmarlSumoCliTest, RuleLookAheadIsTheRulesAndPositive) {
+  const std::string dir = testDir();
+  ProgramRun r = run(dir, {"--scenario", "cpm_intersection", "--controller", "m2", "--rule-lookahead", "0.2"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err_lines, std::vector<std::string>{kPrefix + "--rule-lookahead: only the rule-based controller has a "
+                                                            "look-ahead (--controller rule)"})
+      << r.err;
+  r = run(dir, {"--scenario", "cpm_intersection", "--controller", "rule", "--rule-lookahead", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err_lines, std::vector<std::string>{kPrefix + "--rule-lookahead: expected a number > 0, got '0'"}) << r.err;
+}
+
 TEST(XpmarlSumoCliTest, ABadValueIsOneLineAndTheFileChecksAllReported) {
   const std::string dir = testDir();
   const std::string routes = writeFile(dir + "/a.rou.xml", "<routes/>\n");

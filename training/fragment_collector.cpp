@@ -51,7 +51,7 @@ struct FragmentCollector::Impl {
   std::unique_ptr<RuleBasedController> guide;  // the labeller of config.teacher_guidance
 
   Impl(const TrainConfig& c) : config(c), members(trainingEnvDefs(c)) {
-    if (c.teacher_guidance.enabled()) guide = std::make_unique<RuleBasedController>();
+    if (c.teacher_guidance.enabled()) guide = std::make_unique<RuleBasedController>(c.teacher);
     use({0, 0}, 0);
   }
 

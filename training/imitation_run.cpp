@@ -54,7 +54,7 @@ int runImitation(const TrainConfig& config, const ImitationOptions& options) {
   teacher_config.seed = deriveSeed(config.seed, {kImitationStream});
   FragmentCollector collector(teacher_config);
   MappoTrainer learner(resolved, collector.agentCount(), threads);
-  RuleBasedController teacher;
+  RuleBasedController teacher(resolved.teacher);
 
   writeFileAtomically((dir / "config.json").string(), toJson(resolved).dump(2) + "\n");
   const nlohmann::json meta = {{"teacher", teacher.name()},

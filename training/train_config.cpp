@@ -33,6 +33,7 @@ const std::set<std::string> kKeys = {"model",
                                      "noise_reference_layout",
                                      "collision_penalty",
                                      "teacher_guidance",
+                                     "teacher",
                                      "ppo",
                                      "network",
                                      "comment"};
@@ -247,6 +248,16 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
       if (!c.teacher_guidance.enabled()) bad.push_back(at + " needs 'coef_start' or 'coef_end' above 0 (or leave it out)");
     }
   }
+  if (j.contains("teacher")) {
+    const auto& t = j.at("teacher");
+    const std::string at = where + ": 'teacher'";
+    if (!t.is_object()) {
+      bad.push_back(at + " must be an object {\"lookahead\"}");
+    } else {
+      checkKeys(t, at, {"lookahead"}, bad);
+      readDouble(t, at, "lookahead", c.teacher.lookahead, 0.0, bad);
+    }
+  }
   for (const char* section : {"ppo", "network"}) {
     if (!j.contains(section)) continue;
     try {
@@ -338,6 +349,7 @@ nlohmann::json toJson(const TrainConfig& c) {
     j["teacher_guidance"] = {{"coef_start", c.teacher_guidance.coef_start},
                              {"coef_end", c.teacher_guidance.coef_end},
                              {"stop_weight", c.teacher_guidance.stop_weight}};
+  if (c.teacher.lookahead != RuleBasedControllerDef{}.lookahead) j["teacher"] = {{"lookahead", c.teacher.lookahead}};
   return j;
 }
 

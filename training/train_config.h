@@ -14,6 +14,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "rl/mappo_config.h"
+#include "rule_based_controller.h"
 #include "xp/model_variant.h"
 
 namespace xpmarl {
@@ -98,6 +99,10 @@ struct TrainConfig {
                                                // policy); empty: fresh networks from the seed. With
                                                // ppo.epochs 0 a run only measures the policy's episodes.
   TeacherGuidance teacher_guidance;            // "teacher_guidance": {"coef_start", "coef_end", "stop_weight"}
+  // The rule-based controller that teaches: teacher_guidance's labeller and xpmarl-imitate's teacher.
+  // "teacher": {"lookahead": M} (the other fields keep the baseline's values); written to a run folder's
+  // config.json only where it differs from the baseline, the rule-based controller of xpmarl-sumo --controller rule.
+  RuleBasedControllerDef teacher;
   PpoConfig ppo;
   NetworkConfig network;
 

@@ -70,6 +70,19 @@ TEST(TeacherGuidance, PullsTheDecisionActorTowardsTheTeacherAndKeepsTheFirstRati
   }
 }
 
+TEST(TeacherGuidance, TheConfigsTeacherLabelsTheStatesWhileThePolicyStillDrives) {
+  TrainConfig base = guidedConfig("m2", 1.0), shorter = base;
+  shorter.teacher.lookahead = 0.12;
+  MappoTrainer trainer(base, 4, 1);
+  auto first = [&](const TrainConfig& c) { return FragmentCollector(c).collect(trainer.policies(), 0, 0, 0); };
+  const Fragment fa = first(base), fb = first(shorter);  // one SUMO per process: one collector at a time
+  EXPECT_EQ(fa.decision_z, fb.decision_z) << "the policy drives either way";
+  ASSERT_EQ(fa.teacher_z.size(), fb.teacher_z.size());
+  ASSERT_FALSE(fa.teacher_z.empty());
+  EXPECT_NE(fa.teacher_z, fb.teacher_z) << "the labels are the configured teacher's";
+  EXPECT_EQ(fa.teacher_z, first(base).teacher_z);
+}
+
 TEST(TeacherGuidance, AnUpdateWithoutTheTeachersLabelsIsRefused) {
   const TrainConfig guided = guidedConfig("m2", 1.0), plain = guidedConfig("m2", 0);
   MappoTrainer trainer(guided, 4, 1);

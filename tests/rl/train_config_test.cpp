@@ -120,6 +120,23 @@ TEST(TrainConfig, TeacherGuidanceIsOffByDefaultRoundTripsAndItsBadValuesAreNamed
   EXPECT_NE(problems(R"({"teacher_guidance": 1})").find("'teacher_guidance' must be an object"), std::string::npos);
 }
 
+TEST(TrainConfig, TheTeacherIsTheBaselineRuleUnlessItsLookAheadIsGivenAndOnlyThenIsWritten) {
+  const TrainConfig plain = parse("{}");
+  EXPECT_EQ(plain.teacher.lookahead, RuleBasedControllerDef{}.lookahead);
+  EXPECT_FALSE(toJson(plain).contains("teacher")) << "a run folder of a config without the key stays as before";
+  const TrainConfig c = parse(R"({"teacher": {"lookahead": 0.18}})");
+  EXPECT_EQ(c.teacher.lookahead, 0.18);
+  EXPECT_EQ(c.teacher.cruise_speed, RuleBasedControllerDef{}.cruise_speed) << "the other fields stay the baseline's";
+  EXPECT_EQ(trainConfigFromJson(toJson(c), "again").teacher.lookahead, 0.18);
+
+  const std::string p = problems(R"({"teacher": {"lookahead": 0, "gap_gain": 3}})");
+  EXPECT_NE(p.find("'teacher': 'lookahead' must be a number > 0"), std::string::npos) << p;
+  EXPECT_NE(p.find("'teacher': 'gap_gain' is not a known key"), std::string::npos) << p;
+  EXPECT_NE(problems(R"({"teacher": {"lookahead": "far"}})").find("'teacher': 'lookahead' must be a number > 0"),
+            std::string::npos);
+  EXPECT_NE(problems(R"({"teacher": 0.18})").find("'teacher' must be an object"), std::string::npos);
+}
+
 TEST(TrainConfig, EveryProblemIsReportedAtOnceNamingTheKey) {
   const std::string p = problems(R"({"model": "m9", "seeds": 3, "training_mode": "fast", "fragment_steps": 100,
                                      "bootstrap_time_limit": "yes"})");
