@@ -4,10 +4,12 @@ docs/RESULTS.md "Waiting against crashing"). Reads xpmarl-sumo's --obs-output of
 --events and --fcd (one run's --events-output and --fcd-output) its contacts:
 
   evaluation/contact_analysis.py OBS.jsonl [OBS.jsonl ...] [--events EVENTS.csv --fcd FCD.xml] [--before 10]
-                                 [--length 0.16] [--standing 0.05] [--json OUT]
+                                 [--length 0.16] [--standing 0.05] [--tight -0.3] [--json OUT]
 
 Over all agent-steps of the runs: percentiles of the commanded speed and the share of steps commanding less than
---standing m/s (does the policy ever stop?). With --events and --fcd, for every `cav_into_vehicle` contact: over
+--standing m/s (does the policy ever stop?); and in tight right turns (the steps commanding a steering angle
+below --tight rad) the distance from the body to the right bound (SPEC 4.4 feature 9): its mean, its minimum
+and the share of those steps within 2 mm (issue 16, docs/RESULTS.md "A teacher that keeps off the inner bound"). With --events and --fcd, for every `cav_into_vehicle` contact: over
 the --before steps before it, whether the struck vehicle was one of the agent's two observed neighbours (its
 centre-to-centre distance, from the FCD, at most the larger of the two observed distances, SPEC 4.4 features 20
 and 31), whether it stood (below --standing m/s) at the step before, and the agent's commanded speed then.
@@ -31,6 +33,8 @@ fail = failer("contact_analysis: error")
 OneLineParser = one_line_parser(fail)
 OBS_SCALE = 0.45  # SPEC 4.2: distances in the observation are divided by 0.45 m
 NB_DISTANCE = (20, 31)  # SPEC 4.4: centre-to-centre distance of neighbour 1 and 2
+RIGHT_BOUND = 9  # SPEC 4.4: distance to the right bound
+NEAR_BOUND = 0.002  # m: "within 2 mm" of the right bound
 
 
 def read_fcd(path, half_length):
@@ -58,7 +62,7 @@ def read_fcd(path, half_length):
 
 
 def read_obs(path):
-    """{(step, agent): (d1, d2, commanded speed)}"""
+    """{(step, agent): (d1, d2, commanded speed, commanded steering, distance to the right bound)}"""
     obs = {}
     try:
         with open(path) as f:
@@ -67,7 +71,8 @@ def read_obs(path):
                     r = json.loads(line)
                     o = r["observation"]
                     obs[(int(r["step"]), int(r["agent"]))] = (o[NB_DISTANCE[0]] * OBS_SCALE,
-                                                              o[NB_DISTANCE[1]] * OBS_SCALE, float(r["action"][0]))
+                                                              o[NB_DISTANCE[1]] * OBS_SCALE, float(r["action"][0]),
+                                                              float(r["action"][1]), o[RIGHT_BOUND] * OBS_SCALE)
                 except (ValueError, KeyError, IndexError, TypeError) as e:
                     fail(f"'{path}' line {n}: not an xpmarl-sumo --obs-output row ({e.__class__.__name__}: {e})")
     except OSError as e:
@@ -101,11 +106,18 @@ def percentile(sorted_values, q):
     return sorted_values[lo] + (sorted_values[hi] - sorted_values[lo]) * (k - lo)
 
 
-def commanded(runs, standing):
+def commanded(runs, standing, tight):
     commands = sorted(v[2] for obs in runs for v in obs.values())
+    right = [v[4] for obs in runs for v in obs.values() if v[3] < tight]
+    tight_turns = {"steering_below": tight, "agent_steps": len(right), "right_bound_mean": None,
+                   "right_bound_min": None, "right_bound_within_2mm_share": None}  # null: no such step
+    if right:
+        tight_turns.update(right_bound_mean=sum(right) / len(right), right_bound_min=min(right),
+                           right_bound_within_2mm_share=sum(d < NEAR_BOUND for d in right) / len(right))
     return {"agent_steps": len(commands),
             "commanded_speed_percentiles": {str(q): percentile(commands, q / 100) for q in (1, 5, 25, 50)},
-            "commanded_below_standing_share": sum(c < standing for c in commands) / len(commands)}
+            "commanded_below_standing_share": sum(c < standing for c in commands) / len(commands),
+            "tight_right_turns": tight_turns}
 
 
 def contacts_analysis(events_path, obs, fcd_path, before, length, standing):
@@ -148,6 +160,7 @@ def main():
     p.add_argument("--before", type=int, default=10)
     p.add_argument("--length", type=float, default=0.16)
     p.add_argument("--standing", type=float, default=0.05)
+    p.add_argument("--tight", type=float, default=-0.3)
     p.add_argument("--json")
     a = p.parse_args()
     if a.before < 1:
@@ -155,6 +168,8 @@ def main():
     for name in ("length", "standing"):
         if not getattr(a, name) > 0:
             p.error(f"--{name} must be positive")
+    if not -0.61 < a.tight < 0:
+        p.error("--tight must be a right-turn steering angle in (-0.61, 0) rad")
     if (a.events is None) != (a.fcd is None):
         p.error("--events and --fcd go together (the contacts of one run)")
     if a.events and len(a.obs) != 1:
@@ -167,11 +182,18 @@ def main():
               f"{100 * r['struck_observed_share']:.1f} % of {r['steps_checked']} agent-steps before them; standing "
               f"at the step before in {r['struck_standing_at_step_before']}; commanded speed then (median) "
               f"{r['commanded_speed_at_step_before_median']:.2f} m/s")
-    r.update(commanded(runs, a.standing))
+    r.update(commanded(runs, a.standing, a.tight))
     pc = r["commanded_speed_percentiles"]
     print(f"commanded speed over {r['agent_steps']} agent-steps: percentiles 1/5/25/50 {pc['1']:.2f} / {pc['5']:.2f} / "
           f"{pc['25']:.2f} / {pc['50']:.2f} m/s; below {a.standing} m/s in "
           f"{100 * r['commanded_below_standing_share']:.2f} %")
+    t = r["tight_right_turns"]
+    if t["agent_steps"]:
+        print(f"steering below {a.tight} rad in {t['agent_steps']} agent-steps: right bound at "
+              f"{1000 * t['right_bound_mean']:.1f} mm on average, {1000 * t['right_bound_min']:.1f} mm at the closest, "
+              f"within 2 mm in {100 * t['right_bound_within_2mm_share']:.1f} %")
+    else:
+        print(f"steering below {a.tight} rad in no agent-step")
     if a.json:
         write_json_atomically(a.json, r, fail)
 

@@ -18,12 +18,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// An --obs-output row whose neighbour distances (features 20 and 31, divided by 0.45) are d1, d2.
-std::string obsRow(int step, int agent, double d1, double d2, double speed) {
+// An --obs-output row whose neighbour distances (features 20 and 31, divided by 0.45) are d1, d2 and whose
+// distance to the right bound (feature 9) is right.
+std::string obsRow(int step, int agent, double d1, double d2, double speed, double steering = 0.0,
+                   double right = 0.0) {
   nlohmann::json o = nlohmann::json::array();
-  for (int i = 0; i < 32; ++i) o.push_back(i == 20 ? d1 / 0.45 : i == 31 ? d2 / 0.45 : 0.0);
+  for (int i = 0; i < 32; ++i) o.push_back(i == 20 ? d1 / 0.45 : i == 31 ? d2 / 0.45 : i == 9 ? right / 0.45 : 0.0);
   return nlohmann::json{{"step", step}, {"agent", agent}, {"rank", nullptr}, {"observation", o},
-                        {"action", {speed, 0.0}}}
+                        {"action", {speed, steering}}}
              .dump() +
          "\n";
 }
@@ -72,6 +74,31 @@ TEST(ContactAnalysis, AStruckVehicleIsObservedOnlyWithinTheObservedDistances) {
   EXPECT_EQ(k.at("agent_steps"), 12);
   EXPECT_FALSE(k.contains("contacts"));
   EXPECT_NEAR(k.at("commanded_below_standing_share").get<double>(), 1.0 / 6.0, 1e-12);
+  fs::remove_all(dir);
+}
+
+TEST(ContactAnalysis, TightRightTurnsGiveTheMarginToTheRightBound) {
+  const fs::path dir = fs::temp_directory_path() / ("xpmarl_contact_tight_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // Steering -0.4 and -0.35 count as tight right turns (below -0.3); -0.2 and a left turn of 0.5 do not.
+  std::ofstream(dir / "obs.jsonl") << obsRow(1, 0, 1, 1, 0.6, -0.4, 0.001) << obsRow(1, 1, 1, 1, 0.6, -0.35, 0.011)
+                                   << obsRow(2, 0, 1, 1, 0.6, -0.2, 0.0005) << obsRow(2, 1, 1, 1, 0.6, 0.5, 0.0);
+  const auto analyse = [&](const std::string& options) {
+    const std::string cmd = "/usr/bin/python3 " XPMARL_SOURCE_DIR "/evaluation/contact_analysis.py " +
+                            (dir / "obs.jsonl").string() + options + " --json " + (dir / "out.json").string() +
+                            " > /dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream in(dir / "out.json");
+    return nlohmann::json::parse(in).at("tight_right_turns");
+  };
+  const nlohmann::json t = analyse("");
+  EXPECT_EQ(t.at("agent_steps"), 2);
+  EXPECT_NEAR(t.at("right_bound_mean").get<double>(), 0.006, 1e-12);
+  EXPECT_NEAR(t.at("right_bound_min").get<double>(), 0.001, 1e-12);
+  EXPECT_NEAR(t.at("right_bound_within_2mm_share").get<double>(), 0.5, 1e-12);
+  const nlohmann::json wider = analyse(" --tight -0.1");
+  EXPECT_EQ(wider.at("agent_steps"), 3);
+  EXPECT_NEAR(wider.at("right_bound_min").get<double>(), 0.0005, 1e-12);
   fs::remove_all(dir);
 }
 

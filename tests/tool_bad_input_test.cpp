@@ -170,6 +170,7 @@ TEST_F(ToolBadInput, ContactAnalysis) {
              {"obs32.jsonl --events ev.csv", "", "--events and --fcd go together"},
              {"obs32.jsonl obs32.jsonl --events ev.csv --fcd fcd.xml", "", "give that run's one OBS.jsonl"},
              {"obs32.jsonl --before 0", "", "--before must be at least 1"},
+             {"obs32.jsonl --tight 0.2", "", "--tight must be a right-turn steering angle in (-0.61, 0) rad"},
              {"obs32.jsonl --frobnicate", "", "unrecognized arguments"}});
 }
 
