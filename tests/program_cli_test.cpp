@@ -92,6 +92,21 @@ TEST(ProgramCli, TrainWorkerIsASubcommandWithItsOwnHelp) {
   }
 }
 
+TEST(ProgramCli, TrainRefusesATeacherThatNothingInTheRunUses) {
+  const fs::path dir = fs::path(XPMARL_BINARY_DIR) / "test-tmp" / "program_cli" / "teacher_unused";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path config = dir / "teacher_only.json";
+  std::ofstream(config) << R"({"model": "m2", "teacher": {"lookahead": 0.18}})";
+  const ProgramRun r = run("xpmarl-train", "--config " + config.string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  ASSERT_EQ(r.err_lines.size(), 1u) << r.err;
+  EXPECT_EQ(r.err_lines[0], "xpmarl-train: error: " + config.string() +
+                                ": 'teacher' is set, but without 'teacher_guidance' no training run uses it (it is "
+                                "xpmarl-imitate's teacher): add 'teacher_guidance' or leave it out");
+  EXPECT_FALSE(fs::exists(dir / "run")) << "refused before the run folder is made";
+}
+
 TEST(ProgramCli, NotANumberIsOneLineAndExitTwo) {
   for (const Program& p : programs()) {
     const ProgramRun r = run(p.binary, p.not_a_number);
