@@ -565,6 +565,11 @@ TEST(RunConfigTest, ToJsonReadsBackAsConfigFile) {
   EXPECT_EQ(back.sumo_port, 4321);
   EXPECT_TRUE(back.gui);
   EXPECT_FALSE(back.vmas_drag);
+  EXPECT_FALSE(toJson(c).contains("rule_lookahead")) << "the baseline's look-ahead is not written";
+  const RunConfig rule =
+      parseRunCommandLine({"--net", d.net, "--controller", "rule", "--rule-lookahead", "0.18", "--cav-type", "k"}).config;
+  const std::string rule_file = writeFile(d.dir + "/rule.json", toJson(rule).dump(2));
+  EXPECT_EQ(parseRunCommandLine({"--config", rule_file}).config.rule_lookahead, 0.18);
 }
 
 }  // namespace
