@@ -28,13 +28,17 @@ std::string ruleDefProblem(const RuleBasedControllerDef& def) {
   return "";
 }
 
+bool hasBaselineLookahead(const RuleBasedControllerDef& def) {
+  return def.lookahead == RuleBasedControllerDef{}.lookahead;
+}
+
 RuleBasedController::RuleBasedController(RuleBasedControllerDef def) : def_(def) {
   if (const std::string problem = ruleDefProblem(def_); !problem.empty()) throw Error("rule-based controller: " + problem);
 }
 
 std::string RuleBasedController::name() const {
   std::string lookahead;
-  if (def_.lookahead != RuleBasedControllerDef{}.lookahead) {
+  if (!hasBaselineLookahead(def_)) {
     std::ostringstream os;
     os << "; look-ahead " << def_.lookahead << " m";
     lookahead = os.str();

@@ -20,6 +20,8 @@ struct RuleBasedControllerDef {
 // "" if every field is finite and in range (lookahead, cruise_speed, watch_length, watch_half_width and gap_gain
 // > 0, standstill_gap >= 0), else the first problem as "lookahead must be a number > 0".
 std::string ruleDefProblem(const RuleBasedControllerDef& def);
+// True if def's look-ahead is the baseline's (the one field that configs and command lines change).
+bool hasBaselineLookahead(const RuleBasedControllerDef& def);
 
 class RuleBasedController final : public Controller {
  public:

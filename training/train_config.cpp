@@ -349,7 +349,7 @@ nlohmann::json toJson(const TrainConfig& c) {
     j["teacher_guidance"] = {{"coef_start", c.teacher_guidance.coef_start},
                              {"coef_end", c.teacher_guidance.coef_end},
                              {"stop_weight", c.teacher_guidance.stop_weight}};
-  if (c.teacher.lookahead != RuleBasedControllerDef{}.lookahead) j["teacher"] = {{"lookahead", c.teacher.lookahead}};
+  if (!hasBaselineLookahead(c.teacher)) j["teacher"] = {{"lookahead", c.teacher.lookahead}};
   return j;
 }
 

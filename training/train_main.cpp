@@ -123,7 +123,7 @@ int train(int argc, char** argv) {
       throw xpmarl::ConfigError({"a new run needs --config FILE and --out DIR (or --resume DIR; see --help)"});
     options.out_dir = out;
     const xpmarl::TrainConfig config = xpmarl::loadTrainConfig(config_path);
-    if (config.teacher.lookahead != xpmarl::RuleBasedControllerDef{}.lookahead && !config.teacher_guidance.enabled())
+    if (!xpmarl::hasBaselineLookahead(config.teacher) && !config.teacher_guidance.enabled())
       throw xpmarl::ConfigError({config_path + ": 'teacher' is set, but without 'teacher_guidance' no training run "
                                  "uses it (it is xpmarl-imitate's teacher): add 'teacher_guidance' or leave it out"});
     xpmarl::startTraining(config, options);
