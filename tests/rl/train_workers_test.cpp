@@ -81,14 +81,15 @@ std::vector<std::string> procStat(pid_t pid) {
   return fields;
 }
 
-// The processes the learner started: its rollout workers.
-std::vector<pid_t> childrenOf(pid_t parent) {
+// The rollout workers that the learner started and that have connected (its log's "worker pid P connected"
+// lines): a worker still starting holds no task, so signalling it would test nothing.
+std::vector<pid_t> connectedWorkersOf(pid_t learner, const fs::path& log) {
   std::vector<pid_t> out;
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    const auto f = procStat(static_cast<pid_t>(std::stol(name)));
-    if (f.size() > 1 && std::stol(f[1]) == parent) out.push_back(static_cast<pid_t>(std::stol(name)));
+  const std::string text = readFile(log), key = "worker pid ";
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    const pid_t pid = static_cast<pid_t>(std::stol(text.substr(at + key.size())));
+    const auto f = procStat(pid);
+    if (f.size() > 1 && std::stol(f[1]) == learner) out.push_back(pid);
   }
   return out;
 }
@@ -98,11 +99,11 @@ long cpuTicks(pid_t pid) {  // utime + stime
   return f.size() > 12 ? std::stol(f[11]) + std::stol(f[12]) : -1;
 }
 
-// Runs the tiny config in-process, then with 2 workers, and sends `signal` to one of the workers from outside
-// once the learner has logged its first iteration: with SIGKILL at the moment the worker computes (it then
-// holds a task of the second iteration), with SIGSTOP at once (a stopped worker keeps its connection, so it
-// is given a task it never answers). Returns the workers run's log; `same_weights` tells whether both runs
-// ended with identical weights.
+// Runs the tiny config in-process, then with 2 workers, and sends `signal` to one of the connected workers
+// from outside once the learner has logged its first iteration: with SIGKILL at the moment the worker
+// computes (it then holds a task of the second iteration), with SIGSTOP at once (a stopped worker keeps its
+// connection, so it is given a task it never answers). Returns the workers run's log; `same_weights` tells
+// whether both runs ended with identical weights.
 struct SignalledRun {
   int rc = -1;
   std::string log;
@@ -120,7 +121,7 @@ SignalledRun runLocallyAndSignalAWorker(const fs::path& d, int signal, const std
   const fs::path log = d / "workers.log";
   const pid_t learner = startTrain(args, log);
   if (waitForText(log, "iter 1/3", 300)) {
-    const std::vector<pid_t> workers = childrenOf(learner);
+    const std::vector<pid_t> workers = connectedWorkersOf(learner, log);
     if (!workers.empty()) {
       const pid_t victim = workers.front();
       if (signal == SIGKILL) {
