@@ -118,7 +118,11 @@ struct RolloutServer::Impl {
 
   void readHeader(const ConnPtr& c) {
     asio::async_read(c->socket, asio::buffer(c->header), [this, c](const boost::system::error_code& ec, std::size_t) {
-      if (ec) return close(c, ec == asio::error::eof ? "the peer closed the connection" : ec.message());
+      if (ec) {
+        close(c, ec == asio::error::eof ? "the peer closed the connection" : ec.message());
+        if (ec == asio::error::eof) reapExiting(static_cast<pid_t>(c->pid));
+        return;
+      }
       FrameHeader h;
       try {
         h = decodeHeader(c->header.data());
@@ -252,6 +256,18 @@ struct RolloutServer::Impl {
     ++restarts;
     ++restarts_without_progress;
     spawn();
+  }
+
+  // A worker of ours whose end closed its connection is exiting: its exit status follows the socket's close
+  // within microseconds, so it is reaped and replaced now (waiting up to 50 ms) rather than at the next tick,
+  // which a short run may not reach.
+  void reapExiting(pid_t pid) {
+    if (pid <= 0 || !children.count(pid)) return;
+    for (int i = 0; i < 50; ++i) {
+      int status = 0;
+      if (::waitpid(pid, &status, WNOHANG) == pid) return replace(pid, status);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   }
 
   void reap() {

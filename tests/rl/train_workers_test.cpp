@@ -87,7 +87,9 @@ std::vector<pid_t> connectedWorkersOf(pid_t learner, const fs::path& log) {
   std::vector<pid_t> out;
   const std::string text = readFile(log), key = "worker pid ";
   for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
-    const pid_t pid = static_cast<pid_t>(std::stol(text.substr(at + key.size())));
+    std::size_t digits = 0;
+    const pid_t pid = static_cast<pid_t>(std::stol(text.substr(at + key.size()), &digits));
+    if (text.compare(at + key.size() + digits, 10, " connected") != 0) continue;
     const auto f = procStat(pid);
     if (f.size() > 1 && std::stol(f[1]) == learner) out.push_back(pid);
   }
