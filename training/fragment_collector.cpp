@@ -50,7 +50,7 @@ struct FragmentCollector::Impl {
   int member = -1, background = 0;  // what env runs
   std::unique_ptr<RuleBasedController> guide;  // the labeller of config.teacher_guidance
 
-  Impl(const TrainConfig& c) : config(c), members(trainingEnvDefs(c)) {
+  Impl(const TrainConfig& c, AgentCounts counts) : config(c), members(trainingEnvDefs(c, counts)) {
     if (c.teacher_guidance.enabled()) guide = std::make_unique<RuleBasedController>(c.teacher);
     use({0, 0}, 0);
   }
@@ -72,11 +72,16 @@ struct FragmentCollector::Impl {
   }
 };
 
-FragmentCollector::FragmentCollector(const TrainConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+FragmentCollector::FragmentCollector(const TrainConfig& config, AgentCounts counts)
+    : impl_(std::make_unique<Impl>(config, counts)) {}
 FragmentCollector::~FragmentCollector() = default;
 
 std::string FragmentCollector::sumoVersion() const { return impl_->env->sim().sumo().version(); }
-int FragmentCollector::agentCount() const { return impl_->env->agentCount(); }
+std::vector<int> FragmentCollector::agentCounts() const {
+  std::vector<int> out;
+  for (const EnvDef& m : impl_->members) out.push_back(m.scenario.agents);
+  return out;
+}
 
 namespace {
 

@@ -22,9 +22,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "env/xp_env.h"
 #include "fragment.h"
+#include "scenario_mixture.h"
 #include "train_config.h"
 
 namespace xpmarl {
@@ -36,13 +38,14 @@ constexpr double kTeacherTanhLimit = 0.995;  // |z| <= atanh(0.995) = 2.99
 
 class FragmentCollector {
  public:
-  // Loads every member's scenario (throws ConfigError as trainingEnvDefs) and starts the first member's SUMO.
-  explicit FragmentCollector(const TrainConfig& config);
+  // Loads every member's scenario (throws ConfigError as trainingEnvDefs, which `counts` is passed to) and starts
+  // the first member's SUMO.
+  explicit FragmentCollector(const TrainConfig& config, AgentCounts counts = AgentCounts::Same);
   ~FragmentCollector();
   Fragment collect(PolicySet& policies, std::uint64_t policy_version, int iteration, int index,
                    Controller* teacher = nullptr, bool teacher_drives = true);
   std::string sumoVersion() const;
-  int agentCount() const;  // the same for every member
+  std::vector<int> agentCounts() const;  // every member's, in member order (all equal with AgentCounts::Same)
 
  private:
   struct Impl;

@@ -52,8 +52,10 @@ int runImitation(const TrainConfig& config, const ImitationOptions& options) {
   expandPools(resolved, options.out_dir, options.progress);
   TrainConfig teacher_config = resolved;  // the fragments' seeds: apart from the run that the policy starts
   teacher_config.seed = deriveSeed(config.seed, {kImitationStream});
-  FragmentCollector collector(teacher_config);
-  MappoTrainer learner(resolved, collector.agentCount(), threads);
+  // Members may differ in their agent counts: imitation fits the decision actor one agent-step at a time, and
+  // the learner's critics, which read a fixed count (member 0's here), are neither used nor saved.
+  FragmentCollector collector(teacher_config, AgentCounts::Mixed);
+  MappoTrainer learner(resolved, collector.agentCounts().front(), threads);
   RuleBasedController teacher(resolved.teacher);
 
   writeFileAtomically((dir / "config.json").string(), toJson(resolved).dump(2) + "\n");
@@ -71,7 +73,7 @@ int runImitation(const TrainConfig& config, const ImitationOptions& options) {
                                 "iteration k as a training run with seed 'fragment_seed'"},
                                {"teacher_latent_clamp", kTeacherTanhLimit},
                                {"torch_threads", threads},
-                               {"agents", collector.agentCount()},
+                               {"agents", collector.agentCounts()},  // per mixture member
                                {"fragments_per_iteration", resolved.fragmentsPerIteration()},
                                {"sumo_version", collector.sumoVersion()},
                                {"command_line", options.command_line},

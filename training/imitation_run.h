@@ -13,14 +13,16 @@
 // higher-ranked observed agents, ranked by the sampled priority actor. The actors start as a training run of
 // the same config starts (its seed and network settings); the fragments are those of a run with the seed
 // deriveSeed(config.seed, {kImitationStream}), so they are not the fine-tuning run's own. Only the decision
-// actor learns (the priority actor has no teacher and stays as initialised).
+// actor learns (the priority actor has no teacher and stays as initialised). The mixture's members may differ
+// in their agent counts (scenario_mixture.h, AgentCounts::Mixed), e.g. 4-agent members beside cpm_full with 15
+// agents: a policy's decision actor reads one agent's observation whatever the count.
 //
 // Files in DIR (created; must not hold an imitation already):
 //   policy.pt        the actors after the last iteration (atomic; written at the end)
 //   imitation.csv    one row per iteration: who drove, the episodes of that iteration's fragments and the fit
 //                    of the weights BEFORE its update (so a row measures the fit on fragments not yet trained on)
 //   config.json      the training config (pools expanded as in a training run, pools/ beside it)
-//   imitation.json   teacher, iterations, epochs, lr, seeds, SUMO version, command line
+//   imitation.json   teacher, iterations, epochs, lr, seeds, agents per member, SUMO version, command line
 // A pure function of (config, options) for a given thread count. Minutes long, so not resumable.
 #include <cstdint>
 #include <iosfwd>

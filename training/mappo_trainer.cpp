@@ -384,16 +384,37 @@ UpdateStats MappoTrainer::update(const std::vector<Fragment>& batch) {
 
 namespace {
 
-// The decision observations and latents of fragments of one shape, flattened over (fragment, step).
-std::pair<at::Tensor, at::Tensor> teacherData(const std::vector<Fragment>& data, int64_t n) {
-  if (data.empty()) throw Error("imitation: no fragments");
-  const int64_t L = data.front().steps, W = data.front().decision_width;
-  for (const Fragment& f : data) {
-    if (f.steps != L || f.agents != n || f.decision_width != W) throw Error("imitation: fragments of different shapes");
-    if (f.teacher_z.empty()) throw Error("imitation: a fragment without the teacher's labels");
+// The decision observations and teacher latents of labelled fragments as agent-step rows, [R, W] and [R, 2] in
+// (fragment, step, agent) order, and the row where each (fragment, step) begins: first_row[S] = R. The fragments
+// may differ in their agent counts and lengths (AgentCounts::Mixed); a step's agents stay together.
+struct TeacherRows {
+  at::Tensor obs, z;
+  std::vector<int64_t> first_row;
+  int64_t steps() const { return static_cast<int64_t>(first_row.size()) - 1; }
+  // The rows of the given steps, in their order.
+  at::Tensor rowsOf(const at::Tensor& steps) const {
+    const int64_t* s = steps.data_ptr<int64_t>();
+    std::vector<int64_t> rows;
+    for (int64_t k = 0; k < steps.numel(); ++k)
+      for (int64_t r = first_row[s[k]]; r < first_row[s[k] + 1]; ++r) rows.push_back(r);
+    return at::tensor(rows, at::TensorOptions().dtype(at::kLong));
   }
-  const int64_t N = static_cast<int64_t>(data.size()) * L;
-  return {stack(data, &Fragment::decision_obs, {N, n, W}), stack(data, &Fragment::teacher_z, {N, n, 2})};
+};
+
+TeacherRows teacherRows(const std::vector<Fragment>& data) {
+  if (data.empty()) throw Error("imitation: no fragments");
+  const int64_t W = data.front().decision_width;
+  TeacherRows out;
+  int64_t row = 0;
+  for (const Fragment& f : data) {
+    if (f.decision_width != W) throw Error("imitation: fragments of different decision widths");
+    if (f.teacher_z.empty()) throw Error("imitation: a fragment without the teacher's labels");
+    for (int t = 0; t < f.steps; ++t, row += f.agents) out.first_row.push_back(row);
+  }
+  out.first_row.push_back(row);
+  out.obs = stack(data, &Fragment::decision_obs, {row, W});
+  out.z = stack(data, &Fragment::teacher_z, {row, 2});
+  return out;
 }
 
 }  // namespace
@@ -401,15 +422,15 @@ std::pair<at::Tensor, at::Tensor> teacherData(const std::vector<Fragment>& data,
 ImitationStats MappoTrainer::imitationFit(const std::vector<Fragment>& batch) {
   Impl& m = *impl_;
   IntraOpThreads scope(m.threads, m.threads);
-  const auto [obs, z] = teacherData(batch, m.n_agents);
+  const TeacherRows d = teacherRows(batch);
   PolicyWeights& w = m.policies.weights();
   torch::NoGradGuard no_grad;
-  const NormalParams p = w.decision->forward(obs);
+  const NormalParams p = w.decision->forward(d.obs);
   const TanhNormal dist(p.loc, p.scale, w.decision_box);
-  const at::Tensor mode = dist.mode(), teacher = dist.toAction(z);
-  const at::Tensor error = (mode - teacher).abs().reshape({-1, 2}).mean(0);
+  const at::Tensor mode = dist.mode(), teacher = dist.toAction(d.z);
+  const at::Tensor error = (mode - teacher).abs().mean(0);
   ImitationStats stats;
-  stats.nll = -dist.logProbOfLatent(z).mean().item<double>();
+  stats.nll = -dist.logProbOfLatent(d.z).mean().item<double>();
   stats.speed_error = error[0].item<double>();
   stats.steering_error = error[1].item<double>();
   const at::Tensor teacher_speed = teacher.select(-1, 0);
@@ -434,8 +455,8 @@ double MappoTrainer::imitate(const std::vector<Fragment>& data, int minibatches,
     m.imitation_opt = std::make_unique<PpoOptimizer>(parametersOf({w.decision.get()}), pc);
   }
   IntraOpThreads scope(m.threads, m.threads);
-  const auto [obs, z] = teacherData(data, m.n_agents);
-  const int64_t N = obs.size(0), mb = std::min<int64_t>(m.config.ppo.minibatch, N);
+  const TeacherRows d = teacherRows(data);
+  const int64_t N = d.steps(), mb = std::min<int64_t>(m.config.ppo.minibatch, N);
   at::Tensor perm;
   int64_t next = N;  // the next unused position of perm
   for (int s = 0; s < minibatches; ++s) {
@@ -443,11 +464,11 @@ double MappoTrainer::imitate(const std::vector<Fragment>& data, int minibatches,
       perm = at::randperm(N, m.generator, at::TensorOptions().dtype(at::kLong));
       next = 0;
     }
-    const at::Tensor idx = perm.narrow(0, next, mb);
+    const at::Tensor rows = d.rowsOf(perm.narrow(0, next, mb));
     next += mb;
-    const NormalParams p = w.decision->forward(obs.index_select(0, idx));
+    const NormalParams p = w.decision->forward(d.obs.index_select(0, rows));
     const TanhNormal dist(p.loc, p.scale, w.decision_box);
-    m.imitation_opt->step(teacherNll(dist, z.index_select(0, idx), stop_weight));
+    m.imitation_opt->step(teacherNll(dist, d.z.index_select(0, rows), stop_weight));
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -71,7 +71,8 @@ class MappoTrainer {
   UpdateStats update(const std::vector<Fragment>& batch);
   // Behaviour cloning (imitation_run.h) on fragments labelled with a teacher's commands (teacher_z,
   // fragment_collector.h): `minibatches` Adam steps at the constant rate lr on the decision actor alone, each
-  // on ppo.minibatch steps (all agents of a step) drawn without replacement from all of `data`, minimising
+  // on ppo.minibatch steps (all agents of a step; the fragments may differ in agent count and length) drawn
+  // without replacement from all of `data`, minimising
   // -log p of the teacher's latents (gradient clipped to ppo.max_grad_norm), each agent-step weighted 1, or
   // stop_weight where the teacher stops (a weighted mean; stop_weight 1: the plain likelihood). The critics, the
   // priority actor, the PPO optimisers and iteration() are untouched. Returns the seconds it took.

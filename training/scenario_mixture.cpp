@@ -36,7 +36,7 @@ ScenarioDraw drawScenario(const TrainConfig& config, int iteration, int index) {
   return d;
 }
 
-std::vector<EnvDef> trainingEnvDefs(const TrainConfig& config) {
+std::vector<EnvDef> trainingEnvDefs(const TrainConfig& config, AgentCounts counts) {
   std::vector<EnvDef> defs;
   std::vector<std::string> problems;
   for (std::size_t m = 0; m < config.scenarios.size(); ++m) {
@@ -59,13 +59,13 @@ std::vector<EnvDef> trainingEnvDefs(const TrainConfig& config) {
     def.steering_log_across_spawns = config.steering_log_across_spawns;
     defs.push_back(def);
   }
-  if (problems.empty())
+  if (problems.empty() && counts == AgentCounts::Same)
     for (std::size_t m = 1; m < defs.size(); ++m)
       if (defs[m].scenario.agents != defs[0].scenario.agents)
         problems.push_back("training scenarios: member " + std::to_string(m) + " ('" + config.scenarios[m].scenario +
                            "') has " + std::to_string(defs[m].scenario.agents) + " agents, member 0 ('" +
                            config.scenarios[0].scenario + "') " + std::to_string(defs[0].scenario.agents) +
-                           ": every member needs the same count (give \"agents\")");
+                           ": every member of a PPO run needs the same count (give \"agents\"; xpmarl-imitate takes mixed counts)");
   if (!problems.empty()) throw ConfigError(problems);
   return defs;
 }

@@ -19,11 +19,15 @@ struct ScenarioDraw {
 // P(member m) = weight_m / sum of weights; background uniform in [min, max] of the member.
 ScenarioDraw drawScenario(const TrainConfig& config, int iteration, int index);
 
+// Whether the members of a mixture may differ in their agent counts: PPO's centralised critic reads a fixed
+// number of agents (Same); imitation learns the decision actor alone, one agent-step at a time (Mixed).
+enum class AgentCounts { Same, Mixed };
+
 // The environment of every member: its scenario loaded (names from sumo_net/scenarios), the member's agent
 // count and episode length applied, training rules whatever the scenario file says (any collision, with a
-// SUMO-driven vehicle too, ends the episode with the SPEC §5 penalty), the run's training switches; background vehicles are set per fragment. Throws ConfigError
-// naming every member that cannot be loaded, and the members whose agent counts differ (the centralised critic
-// reads a fixed number of agents).
-std::vector<EnvDef> trainingEnvDefs(const TrainConfig& config);
+// SUMO-driven vehicle too, ends the episode with the SPEC §5 penalty), the run's training switches; background
+// vehicles are set per fragment. Throws ConfigError naming every member that cannot be loaded and, with
+// AgentCounts::Same, the members whose agent counts differ from member 0's.
+std::vector<EnvDef> trainingEnvDefs(const TrainConfig& config, AgentCounts counts = AgentCounts::Same);
 
 }  // namespace xpmarl

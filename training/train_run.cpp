@@ -74,7 +74,7 @@ class Run {
  public:
   Run(const TrainConfig& config, const TrainOptions& options)
       : cfg_(config), opt_(options), collector_(config),
-        trainer_(config, collector_.agentCount(), threads()) {
+        trainer_(config, collector_.agentCounts().front(), threads()) {
     if (options.workers > 0 || !options.listen.empty()) {
       RolloutServerDef d;
       d.listen = options.listen.empty() ? "127.0.0.1:0" : options.listen;
@@ -97,7 +97,7 @@ class Run {
                            "resets and sampling noise from splitmix64(seed, k, f, stream)"},
                           {"torch_threads", threads()},
                           {"blas_core", blasCoreName()},
-                          {"agents", collector_.agentCount()},
+                          {"agents", collector_.agentCounts().front()},
                           {"fragments_per_iteration", cfg_.fragmentsPerIteration()},
                           {"rollout_workers", opt_.workers},
                           {"listen", opt_.listen},

@@ -184,6 +184,59 @@ TEST(Imitation, AStopWeightFitsTheTeachersStopsCloser) {
   EXPECT_THROW(plain.imitate(data, 1, 1e-3, 0.0), Error);
 }
 
+// Members of different agent counts (AgentCounts::Mixed): every agent-step of every fragment is a row of the
+// fit, whatever its fragment's count. The fit over [A, B] is the agent-step-weighted mean of the fits over A
+// and B, and an update step on all of [A, B] is the step on the mean -log p over all their agent-steps.
+TEST(Imitation, FragmentsOfDifferentAgentCountsAreFitTogetherAgentStepByAgentStep) {
+  TrainConfig cfg = trainConfigFromJson(nlohmann::json::parse(R"({"model": "m2", "seed": 5, "fragment_steps": 32,
+      "frames_per_iteration": 64, "ppo": {"minibatch": 64},
+      "scenarios": [{"scenario": "cpm_intersection", "weight": 0.5},
+                    {"scenario": "cpm_full", "weight": 0.5, "agents": 6, "episode_steps": 128}]})"),
+                                        "test");
+  EXPECT_THROW(FragmentCollector{cfg}, ConfigError) << "a PPO run's collector takes one agent count";
+  FragmentCollector collector(cfg, AgentCounts::Mixed);
+  EXPECT_EQ(collector.agentCounts(), (std::vector<int>{4, 6}));
+  MappoTrainer trainer(cfg, 4, 1);
+  RuleBasedController teacher;
+  Fragment a, b;  // the first fragments of 4 and of 6 agents that the draws give
+  for (int k = 0; (a.agents == 0 || b.agents == 0) && k < 40; ++k) {
+    Fragment f = collector.collect(trainer.policies(), 0, k, 0, &teacher);
+    (f.agents == 4 ? a : b) = std::move(f);
+  }
+  ASSERT_EQ(a.agents, 4);
+  ASSERT_EQ(b.agents, 6) << "40 draws of weight 0.5 gave no 6-agent fragment";
+  const double rows_a = a.steps * a.agents, rows_b = b.steps * b.agents;
+  const ImitationStats fa = trainer.imitationFit({a}), fb = trainer.imitationFit({b}), both = trainer.imitationFit({a, b});
+  EXPECT_NEAR(both.nll, (rows_a * fa.nll + rows_b * fb.nll) / (rows_a + rows_b), 1e-4 * std::abs(both.nll));
+  EXPECT_NEAR(both.speed_error, (rows_a * fa.speed_error + rows_b * fb.speed_error) / (rows_a + rows_b), 1e-5);
+
+  // One Adam step on a minibatch of every step of [A, B] (mb = 64 = all steps): its first step moves each
+  // weight by lr * g / (|g| + 1e-8), g the clipped gradient of the mean -log p over all 4 x 32 + 6 x 32 rows.
+  MappoTrainer stepped(cfg, 4, 1), manual(cfg, 4, 1);
+  const double lr = 1e-3;
+  stepped.imitate({a, b}, 1, lr);
+  ActorNet& actor = manual.policies().weights().decision;
+  auto rows = [](const std::vector<float>& v, int64_t width) {
+    return at::tensor(v, at::TensorOptions().dtype(at::kFloat)).view({-1, width});
+  };
+  const at::Tensor obs = at::cat({rows(a.decision_obs, a.decision_width), rows(b.decision_obs, b.decision_width)});
+  const at::Tensor z = at::cat({rows(a.teacher_z, 2), rows(b.teacher_z, 2)});
+  ASSERT_EQ(obs.size(0), rows_a + rows_b);
+  const NormalParams p = actor->forward(obs);
+  (-TanhNormal(p.loc, p.scale, manual.policies().weights().decision_box).logProbOfLatent(z).mean()).backward();
+  const auto start = actor->parameters(), after = stepped.policies().weights().decision->parameters();
+  double norm2 = 0;
+  for (const at::Tensor& w : start) norm2 += w.grad().pow(2).sum().item<double>();
+  const double clip = std::min(1.0, cfg.ppo.max_grad_norm / (std::sqrt(norm2) + 1e-6));
+  ASSERT_EQ(start.size(), after.size());
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    const at::Tensor g = start[i].grad() * clip;
+    const at::Tensor want = start[i] - lr * g / (g.abs() + 1e-8);
+    EXPECT_LT((after[i] - want).abs().max().item<double>(), 2e-5) << "decision parameter " << i;
+  }
+  EXPECT_LT(stepped.imitationFit({a, b}).nll, both.nll);
+}
+
 TEST(Imitation, TheProgramWritesTheSamePolicyForTheSameConfigAndATrainingRunStartsFromIt) {
   const fs::path dir = fs::temp_directory_path() / ("xpmarl_imitation_" + std::to_string(::getpid()));
   fs::remove_all(dir);

@@ -83,7 +83,7 @@ TEST(ScenarioMixture, MembersGetTheirAgentsEpisodeLengthAndTrainingRules) {
   EXPECT_EQ(defs[1].cosim.background_warmup_steps, 0);
 }
 
-TEST(ScenarioMixture, MembersWithDifferentAgentCountsAreRefused) {
+TEST(ScenarioMixture, MembersWithDifferentAgentCountsAreRefusedForPpoAndTakenForImitation) {
   const TrainConfig cfg = trainConfigFromJson(
       nlohmann::json::parse(R"({"scenarios": [{"scenario": "cpm_intersection"}, {"scenario": "cpm_full"}]})"), "test");
   try {
@@ -95,6 +95,10 @@ TEST(ScenarioMixture, MembersWithDifferentAgentCountsAreRefused) {
               std::string::npos)
         << e.problems[0];
   }
+  const std::vector<EnvDef> mixed = trainingEnvDefs(cfg, AgentCounts::Mixed);
+  ASSERT_EQ(mixed.size(), 2u);
+  EXPECT_EQ(mixed[0].scenario.agents, 4);
+  EXPECT_EQ(mixed[1].scenario.agents, 15);
 }
 
 TEST(ScenarioMixture, ConfigProblemsAreNamedOneLineEach) {
