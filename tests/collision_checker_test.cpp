@@ -53,7 +53,7 @@ TEST(CollisionCheckerTest, AgentInsideLargeVehicleIsDetected) {
 }
 
 TEST(CollisionCheckerTest, LaneCrossingPerAgentCorridor) {
-  const IndexedCorridor corridor(straightCorridor());
+  const CorridorBoundaries corridor = straightCorridor();
   const std::vector<OrientedBox> agents{cav(0.5, 0.0), cav(1.0, 0.06), cav(1.5, -0.2), cav(2.0, 0.06)};
   // Agent 2 sits wholly beyond the right bound (centre off the road) without touching it: SPEC §6.1 counts
   // crossings only, so it is NOT a lane collision. Agent 3 crosses but has no corridor to check.
@@ -63,7 +63,7 @@ TEST(CollisionCheckerTest, LaneCrossingPerAgentCorridor) {
 }
 
 TEST(CollisionCheckerTest, RejectsBadInput) {
-  const IndexedCorridor corridor(straightCorridor());
+  const CorridorBoundaries corridor = straightCorridor();
   EXPECT_THROW(checkCollisions({cav(0, 0), cav(1, 1)}, {}, {&corridor}), Error);
   EXPECT_THROW(checkCollisions({cav(std::numeric_limits<double>::quiet_NaN(), 0)}, {}, {}), Error);
   EXPECT_THROW(checkCollisions({cav(0, 0)}, {cav(0, std::numeric_limits<double>::infinity())}, {}), Error);

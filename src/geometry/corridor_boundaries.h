@@ -2,7 +2,6 @@
 // Left/right are relative to the travel direction along the path.
 #pragma once
 
-#include "geometry/indexed_polyline.h"
 #include "geometry/polyline.h"
 
 namespace xpmarl {
@@ -10,13 +9,6 @@ namespace xpmarl {
 struct CorridorBoundaries {
   Polyline left_world;
   Polyline right_world;
-};
-
-// The same two bounds, each with its grid, for the crossing test of every step (built once per path).
-struct IndexedCorridor {
-  IndexedCorridor() = default;
-  explicit IndexedCorridor(const CorridorBoundaries& c) : left(c.left_world), right(c.right_world) {}
-  IndexedPolyline left, right;
 };
 
 }  // namespace xpmarl

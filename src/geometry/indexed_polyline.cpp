@@ -1,10 +1,8 @@
 #include "geometry/indexed_polyline.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
-#include <string>
 
 #include "core/error.h"
 #include "geometry/segment_projection.h"
@@ -52,71 +50,38 @@ IndexedPolyline::IndexedPolyline(Polyline line, double cell) : line_(std::move(l
   }
 }
 
-void IndexedPolyline::nearest(const Vec2* q, std::size_t n, Nearest* out) const {
+ClosestPoint IndexedPolyline::closest(const Vec2& q) const {
+  if (cell_start_.empty()) return line_.closest(q);
   const std::vector<Vec2>& p = line_.points();
-  std::array<bool, kMaxJointPoints> done{};
-  for (std::size_t k = 0; k < n; ++k) out[k] = {0, 0.0, std::numeric_limits<double>::infinity()};
-  // The same arithmetic as Polyline::closest, segment by segment; equal distances go to the lower segment, so the
-  // order in which segments are seen does not matter.
+  std::size_t best_i = 0;
+  double best_t = 0.0, best_d2 = std::numeric_limits<double>::infinity();
+  // The same arithmetic as Polyline::closest, segment by segment; equal distances go to the lower segment.
   auto consider = [&](std::size_t i) {
-    for (std::size_t k = 0; k < n; ++k) {
-      if (done[k]) continue;
-      const SegmentProjection s = projectOntoSegment(p[i], p[i + 1], q[k]);
-      Nearest& b = out[k];
-      if (s.distance2 < b.d2 || (s.distance2 == b.d2 && i < b.segment)) b = {i, s.t, s.distance2};
+    const SegmentProjection s = projectOntoSegment(p[i], p[i + 1], q);
+    if (s.distance2 < best_d2 || (s.distance2 == best_d2 && i < best_i)) {
+      best_d2 = s.distance2;
+      best_i = i;
+      best_t = s.t;
     }
   };
-  const Vec2 r0 = q[0] - origin_;
-  const int cx = static_cast<int>(std::floor(r0.x() / cell_)), cy = static_cast<int>(std::floor(r0.y() / cell_));
+  const Vec2 r = q - origin_;
+  const int cx = static_cast<int>(std::floor(r.x() / cell_)), cy = static_cast<int>(std::floor(r.y() / cell_));
   for (int ring = 0;; ++ring) {
     const int x0 = cx - ring, x1 = cx + ring, y0 = cy - ring, y1 = cy + ring;
     for (int y = std::max(y0, 0); y <= std::min(y1, ny_ - 1); ++y)
       for (int x = std::max(x0, 0); x <= std::min(x1, nx_ - 1); ++x) {
         if (y != y0 && y != y1 && x != x0 && x != x1) continue;  // inside: done in an earlier ring
-        const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
-        for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) consider(cell_segments_[s]);
+        const std::size_t k = static_cast<std::size_t>(y) * nx_ + x;
+        for (std::uint32_t s = cell_start_[k]; s < cell_start_[k + 1]; ++s) consider(cell_segments_[s]);
       }
-    // Every segment not looked at lies outside the block of cells [x0, x1] x [y0, y1]: at least `reach` away from
-    // a point inside it (negative for a point outside, which is then not done).
+    // Every segment not looked at lies outside the block of cells [x0, x1] x [y0, y1]: at least `reach` away.
+    const double reach = std::min({r.x() - x0 * cell_, (x1 + 1) * cell_ - r.x(), r.y() - y0 * cell_,
+                                   (y1 + 1) * cell_ - r.y()});
     const bool covers_grid = x0 <= 0 && y0 <= 0 && x1 >= nx_ - 1 && y1 >= ny_ - 1;
-    bool all_done = true;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (done[k]) continue;
-      const Vec2 r = q[k] - origin_;
-      const double reach = std::min({r.x() - x0 * cell_, (x1 + 1) * cell_ - r.x(), r.y() - y0 * cell_,
-                                     (y1 + 1) * cell_ - r.y()});
-      done[k] = covers_grid || (reach > 0.0 && out[k].d2 < reach * reach);
-      all_done = all_done && done[k];
-    }
-    if (all_done) break;
+    if (covers_grid || best_d2 < reach * reach) break;
   }
-}
-
-Vec2 IndexedPolyline::pointOf(const Nearest& b) const {
-  const std::vector<Vec2>& p = line_.points();
-  return p[b.segment] + b.t * (p[b.segment + 1] - p[b.segment]);
-}
-
-ClosestPoint IndexedPolyline::closest(const Vec2& q) const {
-  if (cell_start_.empty()) return line_.closest(q);
-  Nearest b;
-  nearest(&q, 1, &b);
-  const Vec2 c = pointOf(b);
-  return {(q - c).norm(), b.segment, b.t, c};
-}
-
-void IndexedPolyline::distances(const Vec2* q, std::size_t n, double* out) const {
-  if (n > kMaxJointPoints)
-    throw Error("IndexedPolyline::distances: " + std::to_string(n) + " points, at most " +
-                std::to_string(kMaxJointPoints));
-  if (cell_start_.empty()) {
-    for (std::size_t k = 0; k < n; ++k) out[k] = line_.closest(q[k]).distance;
-    return;
-  }
-  if (n == 0) return;
-  std::array<Nearest, kMaxJointPoints> b;
-  nearest(q, n, b.data());
-  for (std::size_t k = 0; k < n; ++k) out[k] = (q[k] - pointOf(b[k])).norm();
+  const Vec2 c = p[best_i] + best_t * (p[best_i + 1] - p[best_i]);
+  return {(q - c).norm(), best_i, best_t, c};
 }
 
 }  // namespace xpmarl

@@ -78,17 +78,6 @@ bool boxesOverlap(const OrientedBox& a, const OrientedBox& b) {
   return true;
 }
 
-namespace {
-// One polyline segment [a, b] against the box with corners v and bounds box_bounds.
-bool boxCrossesSegment(const std::array<Vec2, 4>& v, const Aabb& box_bounds, const Vec2& a, const Vec2& b) {
-  const Aabb seg_bounds{a.cwiseMin(b), a.cwiseMax(b)};
-  if (!box_bounds.overlaps(seg_bounds)) return false;
-  for (std::size_t e = 0; e < 4; ++e)
-    if (segmentsIntersect(v[e], v[(e + 1) % 4], a, b)) return true;
-  return false;
-}
-}  // namespace
-
 bool boxCrossesPolyline(const OrientedBox& box, const Polyline& line) {
   if (line.empty()) return false;
   const std::array<Vec2, 4> v = box.vertices();
@@ -99,46 +88,25 @@ bool boxCrossesPolyline(const OrientedBox& box, const Polyline& line) {
       if (segmentsIntersect(v[e], v[(e + 1) % 4], pts[0], pts[0])) return true;
     return false;
   }
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-    if (boxCrossesSegment(v, box_bounds, pts[i], pts[i + 1])) return true;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Aabb seg_bounds{pts[i].cwiseMin(pts[i + 1]), pts[i].cwiseMax(pts[i + 1])};
+    if (!box_bounds.overlaps(seg_bounds)) continue;
+    for (std::size_t e = 0; e < 4; ++e)
+      if (segmentsIntersect(v[e], v[(e + 1) % 4], pts[i], pts[i + 1])) return true;
+  }
   return false;
 }
 
-bool boxCrossesPolyline(const OrientedBox& box, const IndexedPolyline& line) {
-  const std::vector<Vec2>& pts = line.polyline().points();
-  if (pts.size() < 2) return boxCrossesPolyline(box, line.polyline());
-  const std::array<Vec2, 4> v = box.vertices();
-  const Aabb box_bounds = boundsOf(v);
-  return line.anySegmentNear(box_bounds.lo, box_bounds.hi,
-                             [&](std::size_t i) { return boxCrossesSegment(v, box_bounds, pts[i], pts[i + 1]); });
-}
-
 namespace {
-// SPEC §4.4 idx 8/9 from the distances of the box's centre and its four corners, in that order.
-std::array<Vec2, 5> boxQueryPoints(const OrientedBox& box) {
-  const std::array<Vec2, 4> v = box.vertices();
-  return {box.center_world, v[0], v[1], v[2], v[3]};
-}
-
-double boxDistanceFrom(const OrientedBox& box, const std::array<double, 5>& dist) {
-  double d = dist[0] - 0.5 * box.width;
-  for (std::size_t k = 1; k < dist.size(); ++k) d = std::min(d, dist[k]);
+template <typename Line>
+double boxDistance(const OrientedBox& box, const Line& line) {
+  double d = line.distance(box.center_world) - 0.5 * box.width;
+  for (const Vec2& v : box.vertices()) d = std::min(d, line.distance(v));
   return d;
 }
 }  // namespace
 
-double boxDistanceToPolyline(const OrientedBox& box, const Polyline& line) {
-  const std::array<Vec2, 5> q = boxQueryPoints(box);
-  std::array<double, 5> dist;
-  for (std::size_t k = 0; k < q.size(); ++k) dist[k] = line.distance(q[k]);
-  return boxDistanceFrom(box, dist);
-}
-
-double boxDistanceToPolyline(const OrientedBox& box, const IndexedPolyline& line) {
-  const std::array<Vec2, 5> q = boxQueryPoints(box);  // one joint query for the five points
-  std::array<double, 5> dist;
-  line.distances(q.data(), q.size(), dist.data());
-  return boxDistanceFrom(box, dist);
-}
+double boxDistanceToPolyline(const OrientedBox& box, const Polyline& line) { return boxDistance(box, line); }
+double boxDistanceToPolyline(const OrientedBox& box, const IndexedPolyline& line) { return boxDistance(box, line); }
 
 }  // namespace xpmarl

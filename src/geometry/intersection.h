@@ -18,7 +18,6 @@ bool boxesOverlap(const OrientedBox& a, const OrientedBox& b);
 // Some box edge intersects some polyline segment. A box lying wholly on one side (even with its centre
 // beyond the line) does not cross it -- SPEC §6.1 counts crossings only.
 bool boxCrossesPolyline(const OrientedBox& box, const Polyline& line);
-bool boxCrossesPolyline(const OrientedBox& box, const IndexedPolyline& line);  // the same, faster
 
 // SPEC §4.4 idx 8/9: min over {distance(centre) - W/2, distance(each vertex)}. Unsigned, may be negative
 // only through the centre term. Throws Error for an empty polyline.

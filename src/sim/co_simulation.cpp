@@ -30,7 +30,6 @@ CoSimulation::CoSimulation(const CoSimulationDef& def)
   for (const std::string& id : route_ids_) {
     paths_.push_back(map_.referencePath(id, sumo.routeEdges(id)));
     path_centers_.emplace_back(paths_.back().center_world);
-    path_corridors_.emplace_back(paths_.back().corridor);
   }
   std::vector<std::string> types = sumo.vehicleTypeIds();
   if (std::find(types.begin(), types.end(), def_.cav_type) == types.end())
@@ -138,10 +137,10 @@ StepOutcome CoSimulation::step(const std::vector<CavCommand>& commands) {
   keepBackground();
 
   std::vector<OrientedBox> agent_boxes, vehicle_boxes;
-  std::vector<const IndexedCorridor*> corridors;
+  std::vector<const CorridorBoundaries*> corridors;
   for (int i = 0; i < agentCount(); ++i) {
     agent_boxes.push_back(agentBox(i));
-    corridors.push_back(&path_corridors_[agents_[i].path]);
+    corridors.push_back(&paths_[agents_[i].path].corridor);
   }
   for (const BackgroundVehicle& b : background_) vehicle_boxes.push_back(b.box);
   out.collisions = checkCollisions(agent_boxes, vehicle_boxes, corridors);

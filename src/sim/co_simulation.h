@@ -105,7 +105,6 @@ class CoSimulation {
   RoadMap map_;
   std::vector<ReferencePath> paths_;
   std::vector<IndexedPolyline> path_centers_;  // paths_[k].center_world, for placing CAVs every step
-  std::vector<IndexedCorridor> path_corridors_;  // paths_[k].corridor, for the lane check of every step
   std::vector<std::string> route_ids_;
   std::set<std::string> cav_routes_added_;  // the CAV routes SUMO holds (one per path and first edge)
   std::vector<Agent> agents_;

@@ -27,7 +27,7 @@ bool CollisionReport::anyAgentVehicle() const { return !agent_vehicle_pairs.empt
 bool CollisionReport::anyAgentLane() const { return std::find(agent_lane.begin(), agent_lane.end(), true) != agent_lane.end(); }
 
 CollisionReport checkCollisions(const std::vector<OrientedBox>& agents, const std::vector<OrientedBox>& vehicles,
-                                const std::vector<const IndexedCorridor*>& corridors) {
+                                const std::vector<const CorridorBoundaries*>& corridors) {
   if (!corridors.empty() && corridors.size() != agents.size())
     throw Error("checkCollisions: " + std::to_string(corridors.size()) + " corridors for " +
                 std::to_string(agents.size()) + " agents");
@@ -77,9 +77,9 @@ CollisionReport checkCollisions(const std::vector<OrientedBox>& agents, const st
   std::sort(r.agent_vehicle_pairs.begin(), r.agent_vehicle_pairs.end());
 
   for (std::size_t i = 0; i < corridors.size(); ++i) {
-    const IndexedCorridor* c = corridors[i];
+    const CorridorBoundaries* c = corridors[i];
     if (c == nullptr) continue;
-    r.agent_lane[i] = boxCrossesPolyline(agents[i], c->left) || boxCrossesPolyline(agents[i], c->right);
+    r.agent_lane[i] = boxCrossesPolyline(agents[i], c->left_world) || boxCrossesPolyline(agents[i], c->right_world);
   }
   return r;
 }

@@ -26,6 +26,6 @@ struct CollisionReport {
 // corridors: one entry per agent (nullptr = no lane check for that agent), or empty = no lane checks at all.
 // Throws Error if corridors has another size or a box is non-finite. Vehicle-vehicle pairs are not tested.
 CollisionReport checkCollisions(const std::vector<OrientedBox>& agents, const std::vector<OrientedBox>& vehicles,
-                                const std::vector<const IndexedCorridor*>& corridors);
+                                const std::vector<const CorridorBoundaries*>& corridors);
 
 }  // namespace xpmarl
